@@ -23,6 +23,9 @@ struct StepResult {
   double displacement_increment_norm = 0;
   double plastic_strain_increment = 0; ///< max accumulated plastic strain increment of the step
   double max_accumulated_plastic_strain = 0;
+  double predictor_factor = 0;     ///< secant extrapolation used for the start (0: none)
+  double assembly_seconds = 0;     ///< wall time in assembly (loads, residuals, tangents) [s]
+  double linear_solve_seconds = 0; ///< wall time in linear solves incl. preconditioners [s]
 };
 
 class EquilibriumProblem {

@@ -10,6 +10,7 @@
 
 #include "base/errors.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -119,7 +120,7 @@ void FreeBodyProblem::write_fields(const std::filesystem::path &stem,
 
 namespace {
 
-constexpr char checkpoint_magic[8] = {'R', 'O', 'C', 'H', 'E', 'C', 'K', '1'};
+constexpr char checkpoint_magic[8] = {'R', 'O', 'C', 'H', 'E', 'C', 'K', '2'};
 
 std::filesystem::path rank_file(const std::filesystem::path &file, unsigned rank, unsigned size) {
   return size == 1 ? file : std::filesystem::path(file.string() + "." + std::to_string(rank));
@@ -165,11 +166,16 @@ void FreeBodyProblem::save_checkpoint(const std::filesystem::path &file) const {
     put(out, static_cast<std::uint64_t>(m.dof_handler->n_dofs()));
     put(out, static_cast<std::uint64_t>(m.owned_dofs.n_elements()));
     put(out, static_cast<std::uint64_t>(m.points.size()));
-    const PetscScalar *a;
-    VecGetArrayRead(m.committed_solution, &a);
-    out.write(reinterpret_cast<const char *>(a),
-              static_cast<std::streamsize>(sizeof(double) * m.owned_dofs.n_elements()));
-    VecRestoreArrayRead(m.committed_solution, &a);
+    put(out, m.n_commits);
+    // The two last committed solutions and loads: the secant predictor of the next step.
+    for (const auto *v :
+         {&m.committed_solution, &m.previous_solution, &m.committed_load, &m.previous_load}) {
+      const PetscScalar *a;
+      VecGetArrayRead(*v, &a);
+      out.write(reinterpret_cast<const char *>(a),
+                static_cast<std::streamsize>(sizeof(double) * m.owned_dofs.n_elements()));
+      VecRestoreArrayRead(*v, &a);
+    }
     for (const auto &pt : m.points) {
       put_tensor(out, pt.committed.plastic_strain);
       put(out, pt.committed.accumulated_plastic_strain);
@@ -208,9 +214,12 @@ void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file) {
       n_owned != m.owned_dofs.n_elements() || n_points != m.points.size())
     throw InputError("checkpoint " + source.string() +
                      " belongs to another mesh, element degree or process count");
-  std::vector<double> values(n_owned);
-  in.read(reinterpret_cast<char *>(values.data()),
-          static_cast<std::streamsize>(sizeof(double) * n_owned));
+  unsigned n_commits = 0;
+  get(in, n_commits);
+  std::vector<std::vector<double>> vectors(4, std::vector<double>(n_owned));
+  for (auto &values : vectors)
+    in.read(reinterpret_cast<char *>(values.data()),
+            static_cast<std::streamsize>(sizeof(double) * n_owned));
   for (auto &pt : m.points) {
     get_tensor(in, pt.committed.plastic_strain);
     get(in, pt.committed.accumulated_plastic_strain);
@@ -223,10 +232,15 @@ void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file) {
   }
   if (!in)
     throw InputError("checkpoint " + source.string() + " is truncated");
-  PetscScalar *a;
-  VecGetArray(m.committed_solution, &a);
-  std::copy(values.begin(), values.end(), a);
-  VecRestoreArray(m.committed_solution, &a);
+  const std::array<dealii::PETScWrappers::MPI::Vector *, 4> targets = {
+      &m.committed_solution, &m.previous_solution, &m.committed_load, &m.previous_load};
+  for (unsigned v = 0; v < 4; ++v) {
+    PetscScalar *a;
+    VecGetArray(*targets[v], &a);
+    std::copy(vectors[v].begin(), vectors[v].end(), a);
+    VecRestoreArray(*targets[v], &a);
+  }
+  m.n_commits = n_commits;
   rollback(); // trial := committed
 }
 

@@ -208,6 +208,9 @@ void FreeBodyProblem::Impl::setup_dofs() {
   external_load.reinit(owned_dofs, comm);
   residual.reinit(owned_dofs, comm);
   increment.reinit(owned_dofs, comm);
+  previous_solution.reinit(owned_dofs, comm);
+  committed_load.reinit(owned_dofs, comm);
+  previous_load.reinit(owned_dofs, comm);
   ghosted.reinit(owned_dofs, relevant_dofs, comm);
 }
 
@@ -789,12 +792,19 @@ StepResult FreeBodyProblem::solve_at(double distance, double load_factor) {
   s.displacement_increment_norm = r.displacement_increment_norm;
   s.plastic_strain_increment = r.max_plastic_strain_increment;
   s.max_accumulated_plastic_strain = r.max_accumulated_plastic_strain;
+  s.predictor_factor = r.predictor_factor;
+  s.assembly_seconds = r.assembly_time;
+  s.linear_solve_seconds = r.solve_time;
   return s;
 }
 
 const SolveResult &FreeBodyProblem::last_solve() const {
   return impl_->last_solve;
 }
+
+namespace {
+constexpr double predictor_residual_slack = 3;
+} // namespace
 
 SolveResult FreeBodyProblem::solve(double distance, double load_factor) {
   Impl &m = *impl_;
@@ -816,11 +826,34 @@ SolveResult FreeBodyProblem::solve(double distance, double load_factor) {
     m.solution = m.committed_solution;
     bool all_elastic = false;
     double r = m.assemble_residual(m.solution, all_elastic);
+    // Secant predictor: along a monotone load path the displacement change is close to the
+    // previous one scaled by the load change, so most of the plastic zone's growth is
+    // predicted instead of found by Newton. Kept unless its residual exceeds that of the
+    // committed start by more than `predictor_residual_slack`: near collapse the guess is
+    // closer to the solution although points pushed past the cone raise ||R|| (4 km DEEVE run:
+    // slack 1 -> 3 cut the Newton iterations of the last 12 attempts from 46 to 33).
+    if (prm.secant_predictor) {
+      dealii::PETScWrappers::MPI::Vector guess(m.committed_solution);
+      double factor = 0;
+      if (m.secant_prediction(guess, factor)) {
+        bool guess_elastic = false;
+        const double r_guess = m.assemble_residual(guess, guess_elastic);
+        if (std::isfinite(r_guess) && r_guess < predictor_residual_slack * r) {
+          m.solution = guess;
+          r = r_guess;
+          all_elastic = guess_elastic;
+          result.predictor_factor = factor;
+        } else {
+          r = m.assemble_residual(m.solution, all_elastic); // trial states back at u_committed
+        }
+      }
+    }
     assembly_time += MPI_Wtime() - t0;
     const double reference =
         result.load_norm > 0 ? result.load_norm : std::max(r, std::numeric_limits<double>::min());
     const double target = prm.residual_tolerance * reference;
     double last_increment = std::numeric_limits<double>::infinity();
+    double previous_residual = 0, forcing = prm.maximum_forcing;
     bool last_step_nonmonotone = false;
     std::string method;
 
@@ -874,9 +907,24 @@ SolveResult FreeBodyProblem::solve(double distance, double load_factor) {
         dealii::TimerOutput::Scope scope(m.timer, "linear solve");
         m.increment = 0;
         // Stop at the linear tolerance or at a tenth of the Newton target, whichever comes
-        // first: solving further cannot lower the next Newton residual.
-        report = m.linear_solver->solve(m.matrix, !reuse, m.residual, m.increment,
-                                        prm.linear_tolerance, 0.1 * target, it > 0);
+        // first: solving further cannot lower the next Newton residual. Inexact Newton
+        // (Eisenstat & Walker 1996, choice 2 with gamma = 0.5, alpha = 2, and their
+        // safeguard): while the residual falls slowly, an accurate linear solve is wasted.
+        // Every point elastic: the problem is linear there, one accurate solve finishes it.
+        double rtol = prm.linear_tolerance;
+        if (prm.adaptive_linear_tolerance && !all_elastic) {
+          if (it > 0) {
+            const double ratio = r / previous_residual;
+            const double safeguard = 0.5 * forcing * forcing;
+            forcing = 0.5 * ratio * ratio;
+            if (safeguard > 0.1)
+              forcing = std::max(forcing, safeguard);
+          }
+          forcing = std::min(prm.maximum_forcing, forcing);
+          rtol = std::max(prm.linear_tolerance, forcing);
+        }
+        report = m.linear_solver->solve(m.matrix, !reuse, m.residual, m.increment, rtol,
+                                        0.1 * target, it > 0);
       }
       solve_time += MPI_Wtime() - t0;
       entry.linear_iterations = report.iterations;
@@ -934,6 +982,7 @@ SolveResult FreeBodyProblem::solve(double distance, double load_factor) {
         result.history.push_back(entry);
         break;
       }
+      previous_residual = entry.residual;
       entry.step_length = alpha;
       entry.increment = alpha * du_norm;
       last_increment = entry.increment;
@@ -968,7 +1017,11 @@ void FreeBodyProblem::commit() {
   Impl &m = *impl_;
   if (!m.last_converged)
     throw ComputationError("commit(): the last solve did not converge");
+  m.previous_solution = m.committed_solution;
+  m.previous_load = m.committed_load;
   m.committed_solution = m.solution;
+  m.committed_load = m.external_load;
+  ++m.n_commits;
   for (auto &pt : m.points) {
     pt.committed = pt.trial;
     pt.committed_strain = pt.strain;
@@ -977,6 +1030,31 @@ void FreeBodyProblem::commit() {
     pt.committed_region = pt.region;
   }
   m.has_trial = false;
+}
+
+bool FreeBodyProblem::Impl::secant_prediction(dealii::PETScWrappers::MPI::Vector &guess,
+                                              double &factor) const {
+  if (n_commits < 2)
+    return false;
+  // Load change of this step against that of the last step: extrapolate only along (nearly)
+  // the same direction, e.g. not from the load ramp at d0 into the first orbital step.
+  dealii::PETScWrappers::MPI::Vector change(external_load), last_change(committed_load);
+  change -= committed_load;
+  last_change -= previous_load;
+  const double last_norm2 = last_change * last_change;
+  const double norm2 = change * change;
+  if (!(last_norm2 > 0) || !(norm2 > 0))
+    return false;
+  const double dot = change * last_change;
+  if (dot < 0.95 * std::sqrt(norm2 * last_norm2))
+    return false;
+  factor = dot / last_norm2;
+  if (!(factor > 0) || factor > 4)
+    return false;
+  guess = committed_solution;
+  guess.add(factor, committed_solution);
+  guess.add(-factor, previous_solution);
+  return true;
 }
 
 void FreeBodyProblem::rollback() {

@@ -76,6 +76,12 @@ struct FreeBodyProblem::Impl {
   dealii::PETScWrappers::MPI::Vector residual;           ///< F_ext - F_int
   dealii::PETScWrappers::MPI::Vector increment;
   dealii::PETScWrappers::MPI::Vector ghosted; ///< scratch with ghosts, for cell access
+  // Secant predictor: the solution and load of the two last commits.
+  dealii::PETScWrappers::MPI::Vector previous_solution; ///< committed before the last commit
+  dealii::PETScWrappers::MPI::Vector committed_load, previous_load;
+  /// Committed states known to the predictor (it needs 2). The unloaded start (u = 0 under
+  /// F = 0) counts as the first, so the second ramp increment is already extrapolated.
+  unsigned n_commits = 1;
 
   std::unique_ptr<RigidBodyModes> modes;
   std::unique_ptr<LinearSolver> linear_solver;
@@ -107,6 +113,9 @@ struct FreeBodyProblem::Impl {
   double assemble_residual(const dealii::PETScWrappers::MPI::Vector &u, bool &all_elastic);
   /// Consistent tangent at u (trial states recomputed).
   void assemble_matrix(const dealii::PETScWrappers::MPI::Vector &u, bool &all_elastic);
+  /// The secant starting guess for the current external load, or false when there is none
+  /// (fewer than two commits, load change not along the last one).
+  bool secant_prediction(dealii::PETScWrappers::MPI::Vector &guess, double &factor) const;
   /// Field statistics of the trial state into `result`.
   void compute_statistics(SolveResult &result);
 };

@@ -2,6 +2,7 @@
 
 #include "base/errors.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -81,25 +82,73 @@ bool OrbitStepper::ramp(StepperState &state, const StepCallback &on_step) {
 }
 
 void OrbitStepper::refine_onset(StepperState &state, double inner, double outer,
-                                const StepCallback &on_step) {
-  // f_p has crossed the threshold between `outer` (committed, below) and `inner` (above):
-  // bisect with trial solves from the committed state, then leave that state untouched.
+                                double excess_inner, const StepCallback &on_step) {
+  // f_p has crossed the threshold between `outer` (committed, below) and `inner` (above).
+  // The excess e(d) = f_p - f_p(ramp) - threshold is smooth in d, so the linear interpolation
+  // of e between the bracket ends is close to the crossing: trial solves just outside and
+  // then just inside that estimate usually close the bracket in two solves (plain bisection
+  // needs about log2(step / tolerance), e.g. 7). A trial that shrinks the bracket by less than
+  // half is followed by a bisection, so the worst case stays that of bisection. Trials are
+  // solved from the committed state and discarded.
   const double tolerance = parameters.minimum_step * primary_radius;
+  double excess_outer = state.fp_last - state.fp_after_ramp - parameters.onset_threshold;
+  bool interpolate = excess_inner > 0 && excess_outer <= 0;
+  bool aim_outside = true;
   while (outer - inner > tolerance) {
-    const double middle = 0.5 * (inner + outer);
+    const double width = outer - inner;
+    double middle = 0.5 * (inner + outer);
+    if (interpolate) {
+      const double estimate =
+          outer + (inner - outer) * (-excess_outer) / (excess_inner - excess_outer);
+      const double offset = (aim_outside ? 0.45 : -0.45) * tolerance;
+      middle = std::clamp(estimate + offset, inner + 0.05 * width, outer - 0.05 * width);
+    }
     StepRecord record = attempt(state, "onset-bisection", middle, 1.0);
     problem.rollback();
     on_step(record, state);
-    if (record.result.converged &&
-        record.result.plastic_volume_fraction - state.fp_after_ramp > parameters.onset_threshold)
+    const double excess =
+        record.result.plastic_volume_fraction - state.fp_after_ramp - parameters.onset_threshold;
+    bool above = true; // no equilibrium there: certainly past onset
+    if (record.result.converged)
+      above = excess > 0;
+    if (above) {
       inner = middle;
-    else if (record.result.converged)
+      excess_inner = record.result.converged ? excess : excess_inner;
+      aim_outside = true;
+    } else {
       outer = middle;
-    else
-      inner = middle; // no equilibrium there: certainly past onset
+      excess_outer = excess;
+      aim_outside = false;
+    }
+    interpolate = record.result.converged && outer - inner <= 0.5 * width;
   }
   state.onset_distance = inner;
   state.onset_upper_bound = outer;
+}
+
+void OrbitStepper::aim_at_compliance_divergence(StepperState &state, double committed_before,
+                                                double ratio) const {
+  // Near collapse ln(compliance) grows almost linearly as d decreases: extrapolating it through
+  // the last two accepted steps predicts where the ratio reaches the divergence factor. Aim the
+  // next step just outside that distance and the one after just inside it, so the collapse is
+  // bracketed to the tolerance in two solves instead of a run of halvings (each near-collapse
+  // solve is the most expensive of the run). A wrong prediction costs nothing extra: the step
+  // only ever shortens, and failures still halve it.
+  const double previous_ratio =
+      state.previous_distance == committed_before ? state.previous_compliance_ratio : 0;
+  state.previous_distance = state.distance;
+  state.previous_compliance_ratio = ratio;
+  const double divergence = parameters.compliance_divergence;
+  const double min_step = parameters.minimum_step * primary_radius;
+  if (!(previous_ratio > 0) || !(ratio > previous_ratio) || ratio < 0.2 * divergence ||
+      ratio >= divergence)
+    return;
+  const double slope = std::log(ratio / previous_ratio) / (committed_before - state.distance);
+  const double gap = std::log(divergence / ratio) / slope; // predicted distance to divergence
+  if (!std::isfinite(gap) || gap >= state.step)
+    return;
+  const double aimed = gap > 1.45 * min_step ? gap - 0.45 * min_step : min_step;
+  state.step = std::max(min_step, std::min(state.step, aimed));
 }
 
 StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) {
@@ -119,7 +168,9 @@ StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) 
       state.collapse_criterion = "no collapse down to the end distance";
       break;
     }
-    const double target = std::max(d_end, state.distance - state.step);
+    double target = std::max(d_end, state.distance - state.step);
+    if (state.diverged_distance && target <= *state.diverged_distance * (1 + 1e-12))
+      target = 0.5 * (state.distance + *state.diverged_distance);
     StepRecord record = attempt(state, "step", target, 1.0);
     bool accept = record.result.converged;
     if (accept) {
@@ -137,8 +188,10 @@ StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) 
     }
     if (!accept) {
       problem.rollback();
+      if (record.result.converged) // converged, but the compliance diverged
+        state.diverged_distance = target;
       on_step(record, state);
-      if (state.step <= min_step * (1 + 1e-9)) {
+      if (state.step <= min_step * (1 + 1e-9) || state.distance - target <= min_step * (1 + 1e-9)) {
         state.finished = true;
         state.last_converged = state.distance;
         state.first_failed = target;
@@ -148,7 +201,7 @@ StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) 
                 : "Newton failed at the minimum step (" + record.result.failure_reason + ")";
         break;
       }
-      state.step = std::max(min_step, 0.5 * state.step);
+      state.step = std::max(min_step, 0.5 * (state.distance - target));
       continue;
     }
 
@@ -157,7 +210,10 @@ StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) 
         record.result.plastic_volume_fraction - state.fp_after_ramp > parameters.onset_threshold;
     if (crosses_onset && parameters.refine_onset && state.distance - target > min_step) {
       problem.rollback();
-      refine_onset(state, target, state.distance, on_step);
+      refine_onset(state, target, state.distance,
+                   record.result.plastic_volume_fraction - state.fp_after_ramp -
+                       parameters.onset_threshold,
+                   on_step);
       // Re-solve the accepted step from the committed state (the bisection discarded it).
       record = attempt(state, "step", target, 1.0);
       if (!record.result.converged) {
@@ -175,6 +231,7 @@ StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) 
     record.accepted = true;
     const double growth = record.result.plastic_volume_fraction - state.fp_last;
     state.fp_last = record.result.plastic_volume_fraction;
+    const double committed_before = state.distance;
     state.distance = target;
     state.last_load_parameter = load_parameter(target);
     // Adapt: shorten when the plastic zone grows fast or the compliance jumps (approaching
@@ -185,6 +242,15 @@ StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) 
       state.step = std::max(min_step, 0.5 * state.step);
     else if (growth < 0.25 * parameters.target_plastic_growth && compliance_growth < 1.1)
       state.step = std::min(max_step, 1.5 * state.step);
+    aim_at_compliance_divergence(state, committed_before, record.compliance_ratio);
+    if (state.diverged_distance &&
+        state.distance - *state.diverged_distance <= min_step * (1 + 1e-9)) {
+      // Bracketed to the tolerance: no need to try the diverged distance again.
+      state.finished = true;
+      state.last_converged = state.distance;
+      state.first_failed = *state.diverged_distance;
+      state.collapse_criterion = "incremental compliance diverged within the collapse tolerance";
+    }
     on_step(record, state);
   }
   return state;
@@ -206,11 +272,14 @@ std::string StepperState::serialise() const {
       << "reference_compliance " << reference_compliance << '\n'
       << "last_compliance_ratio " << last_compliance_ratio << '\n'
       << "last_load_parameter " << last_load_parameter << '\n'
+      << "previous_distance " << previous_distance << '\n'
+      << "previous_compliance_ratio " << previous_compliance_ratio << '\n'
       << "finished " << finished << '\n';
   opt("onset_distance", onset_distance);
   opt("onset_upper_bound", onset_upper_bound);
   opt("last_converged", last_converged);
   opt("first_failed", first_failed);
+  opt("diverged_distance", diverged_distance);
   out << "collapse_criterion " << collapse_criterion << '\n';
   return out.str();
 }
@@ -246,6 +315,10 @@ StepperState StepperState::deserialise(const std::string &text) {
       in >> s.last_compliance_ratio;
     else if (key == "last_load_parameter")
       in >> s.last_load_parameter;
+    else if (key == "previous_distance")
+      in >> s.previous_distance;
+    else if (key == "previous_compliance_ratio")
+      in >> s.previous_compliance_ratio;
     else if (key == "finished")
       in >> s.finished;
     else if (key == "onset_distance")
@@ -256,6 +329,8 @@ StepperState StepperState::deserialise(const std::string &text) {
       read_opt(s.last_converged);
     else if (key == "first_failed")
       read_opt(s.first_failed);
+    else if (key == "diverged_distance")
+      read_opt(s.diverged_distance);
     else if (key == "collapse_criterion") {
       std::getline(in, s.collapse_criterion);
       if (!s.collapse_criterion.empty() && s.collapse_criterion.front() == ' ')

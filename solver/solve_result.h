@@ -44,7 +44,10 @@ struct SolveResult {
   double load_norm = 0;           ///< ||F_ext|| [N]
   double final_residual = 0;      ///< ||R|| / ||F_ext|| at the end
   unsigned linear_iterations = 0; ///< summed over the Newton iterations
-  std::string linear_solver;      ///< what was used, e.g. "cg-gamg" or "mumps (fallback)"
+  /// Secant predictor: the load-change ratio it extrapolated with (0: started from the
+  /// committed solution).
+  double predictor_factor = 0;
+  std::string linear_solver; ///< what was used, e.g. "cg-gamg" or "mumps (fallback)"
 
   LoadBalance load_balance;
 

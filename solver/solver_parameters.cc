@@ -93,6 +93,19 @@ void SolverParameters::declare_parameters(dealii::ParameterHandler &prm) {
   prm.declare_entry("Maximum line search steps", "6", Integer(0, 30),
                     "Halvings of the Newton step tried by the line search before the step is "
                     "reported as failed.");
+  prm.declare_entry("Predictor", "secant", Selection("secant|none"),
+                    "Starting guess of each load step: secant (extrapolate the last two "
+                    "committed displacements along the change of the load vector; kept only "
+                    "when it lowers the starting residual) or none (the committed "
+                    "displacement).");
+  prm.declare_entry("Adaptive linear tolerance", "true", Bool(),
+                    "Inexact Newton (Eisenstat-Walker forcing): solve each linear system only "
+                    "as accurately as the Newton residual's progress warrants - relative "
+                    "tolerance 0.5 (r_k/r_k-1)^2, between 'Linear tolerance' and 'Maximum "
+                    "forcing term' - and never below a tenth of the Newton target.");
+  prm.declare_entry("Maximum forcing term", "1e-2", Double(0, 1),
+                    "Loosest relative tolerance of a linear solve under the adaptive linear "
+                    "tolerance [-].");
   prm.declare_entry("Linear solver", "auto",
                     Selection("auto|cg-gamg|gmres-gamg|cg-boomeramg|mumps"),
                     "Linear solver of each Newton step: auto (MUMPS below the direct-solver "
@@ -126,6 +139,9 @@ void SolverParameters::parse_parameters(dealii::ParameterHandler &prm) {
   max_newton_iterations = prm.get_integer("Maximum Newton iterations");
   line_search = prm.get_bool("Line search");
   max_line_search_steps = prm.get_integer("Maximum line search steps");
+  secant_predictor = prm.get("Predictor") == "secant";
+  adaptive_linear_tolerance = prm.get_bool("Adaptive linear tolerance");
+  maximum_forcing = prm.get_double("Maximum forcing term");
   linear_solver = parse_linear_solver(prm.get("Linear solver"));
   linear_tolerance = prm.get_double("Linear tolerance");
   max_linear_iterations = prm.get_integer("Maximum linear iterations");
@@ -147,6 +163,8 @@ void SolverParameters::validate() const {
     throw InputError("Solver/Maximum Newton iterations must be >= 1");
   if (!(linear_tolerance > 0 && linear_tolerance < 1))
     throw InputError("Solver/Linear tolerance must lie in (0, 1)");
+  if (!(maximum_forcing > 0 && maximum_forcing < 1))
+    throw InputError("Solver/Maximum forcing term must lie in (0, 1)");
   if (max_linear_iterations < 1)
     throw InputError("Solver/Maximum linear iterations must be >= 1");
 }
@@ -157,6 +175,10 @@ std::string SolverParameters::describe() const {
     << ", Newton tol " << residual_tolerance << " (max " << max_newton_iterations << ", "
     << (line_search ? "line search" : "no line search") << "), linear " << to_string(linear_solver)
     << " tol " << linear_tolerance;
+  if (adaptive_linear_tolerance)
+    s << " (adaptive, forcing <= " << maximum_forcing << ")";
+  if (secant_predictor)
+    s << ", secant predictor";
   return s.str();
 }
 

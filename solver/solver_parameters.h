@@ -32,6 +32,13 @@ struct SolverParameters {
   unsigned max_newton_iterations = 25;
   bool line_search = true;
   unsigned max_line_search_steps = 6; ///< halvings of the Newton step
+  /// Start each load step from the secant extrapolation of the last two committed solutions
+  /// (kept only when it lowers the starting residual), else from the committed solution.
+  bool secant_predictor = true;
+  /// Inexact Newton (Eisenstat-Walker): linear tolerance from the Newton residual's progress,
+  /// between `linear_tolerance` and `maximum_forcing`.
+  bool adaptive_linear_tolerance = true;
+  double maximum_forcing = 1e-2;
 
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
   double linear_tolerance = 1e-10; ///< relative residual of each linear solve

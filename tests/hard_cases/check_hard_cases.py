@@ -292,7 +292,7 @@ def large_step(exe, work):
 
 def high_cohesion_elastic(exe, work):
     # C = 10 MPa: elastic down to 1.5 R_M. f_p stays 0, no onset, no collapse, and the elastic
-    # path is cheap: one Newton iteration per attempt (the elastic tangent and its AMG are
+    # path is cheap: at most one Newton iteration per attempt (the elastic tangent and its AMG are
     # reused), every attempt accepted.
     s, rows, reason, _, _ = run_case(exe, work, "cohesion-10MPa",
                                      S("Material/Cohesion (kPa)", 1e4))
@@ -301,8 +301,13 @@ def high_cohesion_elastic(exe, work):
     expect(all(float(r["max_utilisation"]) < 1 for r in rows), "utilisation < 1 everywhere")
     expect(s["d_collapse_RM"] is None and s["d_onset_RM"] is None, "no onset, no collapse")
     expect(all(r["accepted"] == "1" for r in rows), "every attempt accepted")
-    expect(all(int(r["newton_iterations"]) == 1 for r in rows),
-           "one Newton iteration per attempt")
+    expect(all(int(r["newton_iterations"]) <= 1 for r in rows),
+           "at most one Newton iteration per attempt")
+    # The ramp scales one load: on a linear problem the secant predictor is exact, so ramp
+    # increments 3 to 5 start converged.
+    ramp = [r for r in rows if r["phase"] == "ramp"]
+    expect(len(ramp) >= 3 and all(int(r["newton_iterations"]) == 0 for r in ramp[2:]),
+           "secant predictor exact on the elastic ramp (zero Newton iterations from increment 3)")
     expect(abs(float(rows[-1]["d_RM"]) - s["end_distance_RM"]) < 1e-9, "reached the end distance")
 
 

@@ -83,7 +83,7 @@ def same_steps(path_a, path_b):
         b = list(csv.DictReader(f))
     for row, (ra, rb) in enumerate(zip(a, b)):
         for k in ra:
-            if k != "wall_s" and ra[k] != rb.get(k):
+            if not k.endswith("_s") and ra[k] != rb.get(k):  # times differ
                 return False, f"row {row} ({ra['phase']}, d = {ra['d_RM']}) column {k}: " \
                               f"{ra[k]} vs {rb.get(k)}"
     if len(a) != len(b):
@@ -106,7 +106,7 @@ def determinism_and_resume(roche, work):
     run(roche, ["run", "--output", a] + args)
     run(roche, ["run", "--output", b] + args)
     same, where = same_steps(os.path.join(a, "steps.csv"), os.path.join(b, "steps.csv"))
-    expect(same, "identical steps.csv (but for wall_s); first "
+    expect(same, "identical steps.csv (but for the *_s times); first "
            f"difference: {where}; run a: {mesh_and_dofs(a)}, run b: {mesh_and_dofs(b)}")
     shutil.rmtree(c, ignore_errors=True)
     process = subprocess.Popen([roche, "run", "--output", c] + args,

@@ -109,11 +109,26 @@ TEST(OrbitStepper, DivergingComplianceCountsAsCollapse) {
   auto p = parameters();
   p.compliance_divergence = 10;
   OrbitStepper stepper(problem, p, R);
-  const auto state = stepper.run([](const StepRecord &, const StepperState &) {});
+  // Once the compliance has diverged at some distance, the stepper bisects toward it: no later
+  // attempt goes to that distance or further in.
+  double diverged = 0;
+  unsigned attempts_past_divergence = 0;
+  const auto state = stepper.run([&](const StepRecord &r, const StepperState &) {
+    if (r.phase != "step")
+      return;
+    if (diverged > 0 && r.distance <= diverged * (1 + 1e-12))
+      ++attempts_past_divergence;
+    if (r.result.converged && !r.accepted)
+      diverged = std::max(diverged, r.distance);
+  });
   ASSERT_TRUE(state.last_converged && state.first_failed);
   // The compliance u'(l) = l_c / (l_c - l)^2 reaches 10x its initial value before 1.9 R_M.
   EXPECT_GT(*state.first_failed / R, 1.9);
   EXPECT_NE(state.collapse_criterion.find("compliance"), std::string::npos);
+  EXPECT_GT(diverged, 0);
+  EXPECT_EQ(attempts_past_divergence, 0u);
+  EXPECT_LE((*state.last_converged - *state.first_failed) / R, 1e-3 + 1e-12);
+  EXPECT_GT(*state.last_converged, *state.first_failed);
 }
 
 TEST(OrbitStepper, ReachesTheEndWithoutCollapse) {
