@@ -1,6 +1,7 @@
 // roche run <case.prm>: the main job (design.md §1, §5). The analytic limits and the rigid-body
 // lift-off of the real surface, then the elastic-plastic FE solve stepped inward from the start
 // orbit: local failure onset, plastic-zone growth, the collapse bracket, failure maps.
+#include "app/accuracy_target.h"
 #include "app/analytic_report.h"
 #include "app/case_parameters.h"
 #include "app/case_system.h"
@@ -89,6 +90,11 @@ int RunCommand::run(const CommandContext &context) const {
   load_parameters.parse_parameters(prm, context.case_directory);
   solver::SolverParameters solver_parameters;
   solver_parameters.parse_parameters(prm);
+  // Accuracy/Distance tolerance (%) > 0 overrides mesh size, degree and collapse settings.
+  AccuracyParameters accuracy;
+  accuracy.parse_parameters(prm);
+  const auto resolution =
+      apply_accuracy_target(accuracy, system.shape, mesh_parameters, solver_parameters, orbit);
   const double R = system.primary.radius;
   const bool resume = context.has_option("resume");
   const auto state_file = dir / "checkpoint-stepper.txt";
@@ -98,6 +104,8 @@ int RunCommand::run(const CommandContext &context) const {
                      " (checkpoint-stepper.txt and checkpoint-load-path.txt)");
 
   say("roche run: case '" + context.case_name + "' -> " + dir.string() + "\n");
+  if (resolution)
+    say(resolution->describe() + "\n");
 
   // 1. Analytic references of the DEEVE.
   Json limits = analytic_limits(system, orbit);
@@ -228,6 +236,22 @@ int RunCommand::run(const CommandContext &context) const {
   mesh_json["density_scale"] = info.mass / (system.body.density * info.volume);
   mesh_json["mass_kg"] = info.mass;
   summary["mesh"] = mesh_json;
+  if (resolution) {
+    Json target = Json::object();
+    target["distance_tolerance_percent"] = 100 * resolution->tolerance;
+    target["element_degree"] = resolution->degree;
+    target["element_size_km"] = resolution->element_size / 1e3;
+    target["elements_across"] = resolution->elements_across;
+    target["predicted_dofs"] = resolution->predicted_dofs;
+    target["predicted_discretisation_error_percent"] = 100 * resolution->discretisation_error;
+    target["collapse_tolerance_RM"] = resolution->collapse_tolerance;
+    target["compliance_divergence_factor"] = resolution->compliance_divergence;
+    target["compliance_bias_percent"] = 100 * resolution->compliance_bias;
+    target["choice"] = resolution->describe();
+    summary["accuracy_target"] = target;
+  } else {
+    summary["accuracy_target"] = Json();
+  }
   summary["n_attempts"] = state.next_index;
   summary["wall_s"] = wall;
   if (root) {

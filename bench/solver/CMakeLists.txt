@@ -9,4 +9,11 @@ if(TARGET roche_solver_test_support)
   target_include_directories(bench_hollow_sphere_limit PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
   target_link_libraries(bench_hollow_sphere_limit PRIVATE roche_solver_test_support)
   roche_use_dealii(bench_hollow_sphere_limit)
+
+  # The self-gravitating elastic sphere against its closed form, one configuration per call
+  # (degree, mesh level, linear solver): the sphere rows of the speed-against-error study.
+  add_executable(bench_gravitating_sphere bench_gravitating_sphere.cc)
+  target_include_directories(bench_gravitating_sphere PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
+  target_link_libraries(bench_gravitating_sphere PRIVATE roche_solver_test_support)
+  roche_use_dealii(bench_gravitating_sphere)
 endif()

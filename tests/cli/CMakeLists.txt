@@ -70,3 +70,18 @@ roche_add_cli_test(compare_with_dem AFTER dem_tiny_pile EXPECT_FILES compare.csv
 roche_add_cli_test(compare_without_results EXPECT_FILES compare.csv
                    EXPECT_OUTPUT "d_strip, second-order rigid limit \\(Eq. 16\\) +2\\.03" "run `roche dem`"
                    ARGS compare ${ELLIPSOID})
+
+# Accuracy/Distance tolerance (%) (app/accuracy_target.*, docs/performance.md §4): the run
+# reports the degree and size it chose, in one line and in summary.json; an unreachable or a
+# negative tolerance fails before any work with one line naming the parameter.
+roche_add_cli_test(run_accuracy_target EXPECT_FILES summary.json
+                   EXPECT_OUTPUT "accuracy target 2 % on d_collapse: P[12], element size [0-9.]+ km"
+                   ARGS run --set "Accuracy/Distance tolerance (%)=2"
+                   --set "Orbit/End distance (primary radii)=2.7" --set "Output/Plots=false"
+                   ${ELLIPSOID})
+roche_add_cli_test(error_accuracy_unreachable
+                   EXPECT_ERROR "Accuracy/Distance tolerance \\(%\\) = 0.001 is out of reach.*smallest reachable tolerance"
+                   ARGS run --set "Accuracy/Distance tolerance (%)=0.001" ${ELLIPSOID})
+roche_add_cli_test(error_accuracy_negative
+                   EXPECT_ERROR "Accuracy/Distance tolerance \\(%\\)=-1.*does not match.*Double 0"
+                   ARGS run --set "Accuracy/Distance tolerance (%)=-1" ${ELLIPSOID})
