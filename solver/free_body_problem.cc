@@ -911,8 +911,11 @@ SolveResult FreeBodyProblem::solve(double distance, double load_factor) {
         // (Eisenstat & Walker 1996, choice 2 with gamma = 0.5, alpha = 2, and their
         // safeguard): while the residual falls slowly, an accurate linear solve is wasted.
         // Every point elastic: the problem is linear there, one accurate solve finishes it.
+        // Non-symmetric tangents (non-associated flow, GMRES) keep accurate solves: with
+        // inexact ones Newton stalled at a relative residual of 1e-3 on the psi = 0 DEEVE
+        // (hard.non_associated_psi0), a false collapse at 2.037 instead of 2.022 R_M.
         double rtol = prm.linear_tolerance;
-        if (prm.adaptive_linear_tolerance && !all_elastic) {
+        if (prm.adaptive_linear_tolerance && !all_elastic && m.material->symmetric_tangent()) {
           if (it > 0) {
             const double ratio = r / previous_residual;
             const double safeguard = 0.5 * forcing * forcing;

@@ -233,6 +233,10 @@ def non_associated_psi0(exe, work):
     outer = s["d_collapse_RM"][0]
     expect(outer is not None and outer >= 0.97 * s["d_disrupt_RM"],
            f"collapse {outer} not below the associated Holsapple {s['d_disrupt_RM']} (-3 %)")
+    # ... nor far outside it: a Newton stall posing as collapse shows up as an early (larger-d)
+    # bracket. Measured +0.7 % (2.0216); inexact linear solves once stalled at 2.037 (+1.5 %).
+    expect(outer is not None and outer <= 1.012 * s["d_disrupt_RM"],
+           f"collapse {outer} within +1.2 % of the associated Holsapple {s['d_disrupt_RM']}")
     accepted = [r for r in rows if r["accepted"] == "1"]
     expect(all(int(r["linear_iterations"]) > int(r["newton_iterations"]) for r in accepted
                if int(r["newton_iterations"]) > 0),
