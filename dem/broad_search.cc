@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace roche::dem {
 
@@ -22,70 +25,117 @@ std::vector<Pair> find_pairs(const std::vector<Vec3> &x, const std::vector<doubl
                              double extra) {
   const std::size_t n = x.size();
   double rmax = 0;
-  std::vector<std::uint32_t> members;
-  members.reserve(n);
+  std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (include[i]) {
-      members.push_back(static_cast<std::uint32_t>(i));
+      ++count;
       rmax = std::max(rmax, radius[i]);
     }
-  if (members.size() < 2)
+  if (count < 2)
     return {};
   const double h = 2.0 * factor * rmax + extra; // no pair can span more than one cell
   const double inv_h = 1.0 / h;
 
-  std::vector<std::array<std::int64_t, 3>> cell(n);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-  keyed.reserve(members.size());
-  for (auto i : members) {
-    for (int c = 0; c < 3; ++c)
-      cell[i][c] = static_cast<std::int64_t>(std::floor(x[i][c] * inv_h));
-    keyed.emplace_back(cell_key(cell[i][0], cell[i][1], cell[i][2]), i);
-  }
-  std::sort(keyed.begin(), keyed.end());
-  // Unique cells with the range of their members in `keyed`.
-  std::vector<std::uint64_t> cell_keys;
-  std::vector<std::uint32_t> cell_start;
-  for (std::size_t k = 0; k < keyed.size(); ++k)
-    if (k == 0 || keyed[k].first != keyed[k - 1].first) {
-      cell_keys.push_back(keyed[k].first);
-      cell_start.push_back(static_cast<std::uint32_t>(k));
+  // Particles sorted by cell (z fastest in the key, so the three cells (ix, iy, iz - 1..iz + 1)
+  // are adjacent in the sorted order).
+  struct Entry {
+    std::uint64_t key;
+    std::uint32_t index;
+    bool operator<(const Entry &o) const {
+      return key < o.key || (key == o.key && index < o.index);
     }
-  cell_start.push_back(static_cast<std::uint32_t>(keyed.size()));
+  };
+  std::vector<Entry> sorted;
+  sorted.reserve(count);
+  std::vector<std::array<std::int64_t, 3>> cell(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (include[i]) {
+      for (int c = 0; c < 3; ++c)
+        cell[i][c] = static_cast<std::int64_t>(std::floor(x[i][c] * inv_h));
+      sorted.push_back(
+          {cell_key(cell[i][0], cell[i][1], cell[i][2]), static_cast<std::uint32_t>(i)});
+    }
+  std::sort(sorted.begin(), sorted.end());
+  // Unique cells: key and range of members in `sorted`.
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> start;
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+    if (k == 0 || sorted[k].key != sorted[k - 1].key) {
+      keys.push_back(sorted[k].key);
+      start.push_back(static_cast<std::uint32_t>(k));
+    }
+  start.push_back(static_cast<std::uint32_t>(sorted.size()));
+  const long long n_cells = static_cast<long long>(keys.size());
 
-  std::vector<std::vector<std::uint32_t>> partners(n);
-  const long long m = static_cast<long long>(members.size());
-#pragma omp parallel for schedule(dynamic, 64) if (m > 512)
-  for (long long mi = 0; mi < m; ++mi) {
-    const std::uint32_t i = members[mi];
-    auto &list = partners[i];
+  // For each cell, the ranges of `sorted` covering its 27 neighbours: nine column searches
+  // (one per (dx, dy)) instead of 27 searches per particle.
+  struct Range {
+    std::uint32_t begin, end;
+  };
+  std::vector<std::array<Range, 9>> near(keys.size());
+#pragma omp parallel for schedule(static) if (n_cells > 256)
+  for (long long c = 0; c < n_cells; ++c) {
+    const auto i0 = sorted[start[c]].index;
+    int r = 0;
     for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto key = cell_key(cell[i][0] + dx, cell[i][1] + dy, cell[i][2] + dz);
-          const auto it = std::lower_bound(cell_keys.begin(), cell_keys.end(), key);
-          if (it == cell_keys.end() || *it != key)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const auto lo = cell_key(cell[i0][0] + dx, cell[i0][1] + dy, cell[i0][2] - 1);
+        const auto hi = cell_key(cell[i0][0] + dx, cell[i0][1] + dy, cell[i0][2] + 1);
+        const auto a = std::lower_bound(keys.begin(), keys.end(), lo) - keys.begin();
+        auto b = a;
+        while (b < n_cells && keys[b] <= hi)
+          ++b;
+        near[c][r++] = Range{start[a], start[b]};
+      }
+  }
+
+  // Partners j > i of each particle, cell by cell; each thread fills its own buffer for a
+  // contiguous block of particles (in index order), so concatenating the buffers in thread
+  // order gives the list sorted by (i, j) whatever the number of threads.
+  std::vector<std::uint32_t> cell_of(n, 0);
+  for (long long c = 0; c < n_cells; ++c)
+    for (auto k = start[c]; k < start[c + 1]; ++k)
+      cell_of[sorted[k].index] = static_cast<std::uint32_t>(c);
+  std::vector<std::vector<Pair>> buffers;
+#pragma omp parallel if (count > 2048)
+  {
+#ifdef _OPENMP
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+#else
+    const int threads = 1, me = 0;
+#endif
+#pragma omp single
+    buffers.resize(threads);
+    auto &out = buffers[me];
+    std::vector<std::uint32_t> partners;
+    const long long nn = static_cast<long long>(n);
+#pragma omp for schedule(static)
+    for (long long ii = 0; ii < nn; ++ii) {
+      if (!include[ii])
+        continue;
+      const auto i = static_cast<std::uint32_t>(ii);
+      partners.clear();
+      for (const auto &r : near[cell_of[i]])
+        for (auto k = r.begin; k < r.end; ++k) {
+          const std::uint32_t j = sorted[k].index;
+          if (j <= i)
             continue;
-          const std::size_t c = static_cast<std::size_t>(it - cell_keys.begin());
-          for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-            const std::uint32_t j = keyed[k].second;
-            if (j <= i)
-              continue;
-            const double cut = factor * (radius[i] + radius[j]) + extra;
-            if ((x[j] - x[i]).squaredNorm() < cut * cut)
-              list.push_back(j);
-          }
+          const double cut = factor * (radius[i] + radius[j]) + extra;
+          if ((x[j] - x[i]).squaredNorm() < cut * cut)
+            partners.push_back(j);
         }
-    std::sort(list.begin(), list.end());
+      std::sort(partners.begin(), partners.end());
+      for (auto j : partners)
+        out.emplace_back(i, j);
+    }
   }
   std::vector<Pair> pairs;
   std::size_t total = 0;
-  for (const auto &l : partners)
-    total += l.size();
+  for (const auto &b : buffers)
+    total += b.size();
   pairs.reserve(total);
-  for (std::size_t i = 0; i < n; ++i)
-    for (auto j : partners[i])
-      pairs.emplace_back(static_cast<std::uint32_t>(i), j);
+  for (const auto &b : buffers)
+    pairs.insert(pairs.end(), b.begin(), b.end());
   return pairs;
 }
 

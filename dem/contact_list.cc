@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace roche::dem {
 
 bool ContactList::needs_rebuild(const Particles &p,
@@ -41,22 +45,10 @@ void ContactList::rebuild(const Particles &p, const std::vector<std::uint8_t> &i
   pairs_ = std::move(fresh);
   states_ = std::move(states);
   overlap_.assign(pairs_.size(), -1.0);
-  results_.assign(pairs_.size(), PairForce{});
+  block_force_.clear();
+  block_torque_.clear();
 
-  // Per-particle gather lists.
-  gather_start_.assign(p.size() + 1, 0);
-  for (const auto &pr : pairs_) {
-    ++gather_start_[pr.first + 1];
-    ++gather_start_[pr.second + 1];
-  }
-  for (std::size_t i = 0; i < p.size(); ++i)
-    gather_start_[i + 1] += gather_start_[i];
-  gather_pair_.assign(gather_start_.back(), 0);
-  std::vector<std::uint32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
-  for (std::uint32_t k = 0; k < pairs_.size(); ++k) {
-    gather_pair_[fill[pairs_[k].first]++] = k;
-    gather_pair_[fill[pairs_[k].second]++] = k;
-  }
+  coefficients_valid_ = false;
   x_at_build_ = p.x;
   include_at_build_ = inc;
   built_ = true;
@@ -71,53 +63,107 @@ void ContactList::reset_history() {
 void ContactList::add_forces(const ContactParameters &cp, const Particles &p, double dt,
                              std::vector<Vec3> &force, std::vector<Vec3> &torque,
                              const std::vector<Vec3> *vd, const std::vector<Vec3> *wd) {
-  const auto &VD = vd ? *vd : p.v;
-  const auto &WD = wd ? *wd : p.w;
-  ContactParameters cpp = cp;
-  cpp.prepare();
+  compute_pair_forces(cp, p, dt, force, torque, vd, wd);
+  gather(force, torque);
+}
+
+namespace {
+/// Whether two parameter sets give the same pair coefficients.
+bool same_coefficients(const ContactParameters &a, const ContactParameters &b) {
+  return a.normal_stiffness == b.normal_stiffness &&
+         a.tangential_stiffness_ratio == b.tangential_stiffness_ratio &&
+         a.normal_restitution == b.normal_restitution &&
+         a.tangential_restitution == b.tangential_restitution &&
+         a.shape_parameter == b.shape_parameter && a.cohesion == b.cohesion;
+}
+
+/// The kinematics of a pair as references into the particle arrays (nothing copied).
+struct PairRefs {
+  const Vec3 &xi, &xj, &vi, &vj, &wi, &wj;
+  double ri, rj;
+  const Vec3 &vdi, &vdj, &wdi, &wdj;
+};
+} // namespace
+
+void ContactList::update_coefficients(const ContactParameters &cp, const Particles &p) {
+  if (coefficients_valid_ && coefficients_.size() == pairs_.size() &&
+      same_coefficients(cp, coefficient_parameters_))
+    return;
+  coefficients_.resize(pairs_.size());
   const long long np = static_cast<long long>(pairs_.size());
 #pragma omp parallel for schedule(static) if (np > 2048)
   for (long long k = 0; k < np; ++k) {
     const auto i = pairs_[k].first, j = pairs_[k].second;
-    if (!p.alive[i] || !p.alive[j]) {
-      results_[k] = PairForce{};
-      overlap_[k] = -1;
-      states_[k].reset();
-      continue;
-    }
-    const double sum = p.radius[i] + p.radius[j];
-    const double d2 = (p.x[j] - p.x[i]).squaredNorm();
-    if (d2 > sum * sum) { // apart: the common case among candidates
-      results_[k].touching = false;
-      overlap_[k] = sum - std::sqrt(d2);
-      states_[k].reset();
-      continue;
-    }
-    const PairKinematics kin{
-        p.x[i],    p.x[j],    p.v[i],       p.v[j],       p.w[i], p.w[j], p.radius[i], p.radius[j],
-        p.mass[i], p.mass[j], p.inertia[i], p.inertia[j], VD[i],  VD[j],  WD[i],       WD[j]};
-    results_[k] = contact_force(cpp, kin, states_[k], dt);
-    overlap_[k] = results_[k].overlap;
+    coefficients_[k] = pair_coefficients(cp, p.radius[i], p.radius[j], p.mass[i], p.mass[j],
+                                         p.inertia[i], p.inertia[j]);
   }
-  const long long n = static_cast<long long>(p.size());
-#pragma omp parallel for schedule(static) if (n > 2048)
-  for (long long i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
-      const auto k = gather_pair_[s];
-      const auto &r = results_[k];
+  coefficient_parameters_ = cp;
+  coefficients_valid_ = true;
+}
+
+void ContactList::compute_pair_forces(const ContactParameters &cp, const Particles &p, double dt,
+                                      std::vector<Vec3> &force, std::vector<Vec3> &torque,
+                                      const std::vector<Vec3> *vd, const std::vector<Vec3> *wd) {
+  const auto &VD = vd ? *vd : p.v;
+  const auto &WD = wd ? *wd : p.w;
+  ContactParameters cpp = cp;
+  cpp.prepare();
+  update_coefficients(cpp, p);
+  const long long np = static_cast<long long>(pairs_.size());
+  const std::size_t n = p.size();
+#ifdef _OPENMP
+  const int threads = std::min(omp_get_max_threads(), n_blocks);
+#else
+  const int threads = 1;
+#endif
+  // A thread takes whole blocks of pairs; each block adds its pairs, in order, into its own
+  // buffers. The sums do not depend on how blocks are shared among threads.
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (np > 2048)
+  for (int b = 0; b < n_blocks; ++b) {
+    auto &F = b == 0 ? force : block_force_;
+    auto &T = b == 0 ? torque : block_torque_;
+    if (b > 0) {
+      F.assign(n, Vec3::Zero());
+      T.assign(n, Vec3::Zero());
+    }
+    const long long k0 = np * b / n_blocks, k1 = np * (b + 1) / n_blocks;
+    for (long long k = k0; k < k1; ++k) {
+      const auto i = pairs_[k].first, j = pairs_[k].second;
+      if (!p.alive[i] || !p.alive[j]) {
+        overlap_[k] = -1;
+        states_[k].reset();
+        continue;
+      }
+      const double sum = p.radius[i] + p.radius[j];
+      const double d2 = (p.x[j] - p.x[i]).squaredNorm();
+      if (d2 > sum * sum) { // apart: the common case among candidates
+        overlap_[k] = sum - std::sqrt(d2);
+        states_[k].reset();
+        continue;
+      }
+      const PairRefs kin{p.x[i],      p.x[j],      p.v[i], p.v[j], p.w[i], p.w[j],
+                         p.radius[i], p.radius[j], VD[i],  VD[j],  WD[i],  WD[j]};
+      const PairForce r = contact_force_kernel(cpp, coefficients_[k], kin, states_[k], dt);
+      overlap_[k] = r.overlap;
       if (!r.touching)
         continue;
-      if (pairs_[k].first == static_cast<std::uint32_t>(i)) {
-        f += r.force_i;
-        t += r.torque_i;
-      } else {
-        f -= r.force_i;
-        t += r.torque_j;
-      }
+      F[i] += r.force_i;
+      T[i] += r.torque_i;
+      F[j] -= r.force_i;
+      T[j] += r.torque_j;
     }
-    force[i] += f;
-    torque[i] += t;
+  }
+}
+
+void ContactList::gather(std::vector<Vec3> &force, std::vector<Vec3> &torque) const {
+  static_assert(n_blocks == 2, "one buffer holds the second block");
+  if (block_force_.size() != force.size())
+    return; // no forces evaluated since the last rebuild
+  const long long n = static_cast<long long>(force.size());
+#pragma omp parallel for schedule(static) if (n > 2048)
+  for (long long i = 0; i < n; ++i) {
+    force[i] += block_force_[i];
+    torque[i] += block_torque_[i];
   }
 }
 

@@ -1,9 +1,16 @@
 #pragma once
 // Fine search and contact forces: a Verlet list of candidate pairs (broad search with a skin),
 // rebuilt only when some particle has moved more than half the skin, holding the spring history
-// of every contact; each step tests the candidates for overlap and evaluates the contact law.
-// Pair forces are computed in parallel into a per-pair array and then gathered per particle in
-// a fixed order, so results do not depend on the number of threads.
+// of every contact and the pair's coefficients (dem/contact_model.h: computed at each build and
+// whenever the contact parameters change, not every step); each step tests the candidates for
+// overlap and evaluates the contact law. The pairs are split into a fixed number of blocks
+// (two: the machine this runs on has two cores); each block adds its pairs' forces, in pair
+// order, into its own per-particle sums (the first block into the caller's arrays, the second
+// into a buffer), and the particle's sum is block 0 + block 1. A thread takes whole blocks, so
+// results do not depend on the number of threads, and no per-pair results are stored and read
+// back. (The first version stored every pair's result and
+// gathered per particle through index lists: at 5500 particles that gather cost a fifth of the
+// contact law itself.)
 #include "dem/broad_search.h"
 #include "dem/contact_model.h"
 
@@ -23,11 +30,21 @@ public:
   /// True if the list must be rebuilt: never built, an included particle moved more than half
   /// the skin since the last build, or the set of included particles changed.
   bool needs_rebuild(const Particles &p, const std::vector<std::uint8_t> &include) const;
+  /// The same test for one particle (for callers that fuse it into their own loop over the
+  /// particles); only meaningful if built_for(p.size()).
+  bool particle_moved(std::size_t i, const Vec3 &x, bool included) const {
+    if (included != static_cast<bool>(include_at_build_[i]))
+      return true;
+    return included && (x - x_at_build_[i]).squaredNorm() > 0.25 * skin_ * skin_;
+  }
+  bool built_for(std::size_t n) const { return built_ && x_at_build_.size() == n; }
   /// Rebuild the candidates among included particles, keeping the history of contacts that
   /// persist.
   void rebuild(const Particles &p, const std::vector<std::uint8_t> &include);
   /// Forget all spring histories (e.g. after the particles were moved by hand).
   void reset_history();
+  /// Recompute the pair coefficients at the next evaluation (masses or radii changed by hand).
+  void invalidate_coefficients() { coefficients_valid_ = false; }
 
   /// Evaluate all contacts for a step dt (springs advance by the relative motion over dt) and
   /// add forces and torques to `force`, `torque` (sized to the particle count, not cleared).
@@ -35,6 +52,15 @@ public:
   void add_forces(const ContactParameters &cp, const Particles &p, double dt,
                   std::vector<Vec3> &force, std::vector<Vec3> &torque,
                   const std::vector<Vec3> *vd = nullptr, const std::vector<Vec3> *wd = nullptr);
+  /// The two halves of add_forces(), separately (so each can be timed): the contact law of
+  /// every candidate, summed per block of pairs, then the blocks' sums added per particle.
+  /// The first block's sums go straight into `force`, `torque` (sized to the particle count);
+  /// gather() then adds the second block's.
+  void compute_pair_forces(const ContactParameters &cp, const Particles &p, double dt,
+                           std::vector<Vec3> &force, std::vector<Vec3> &torque,
+                           const std::vector<Vec3> *vd = nullptr,
+                           const std::vector<Vec3> *wd = nullptr);
+  void gather(std::vector<Vec3> &force, std::vector<Vec3> &torque) const;
 
   std::size_t n_candidates() const { return pairs_.size(); }
   const std::vector<Pair> &pairs() const { return pairs_; }
@@ -46,14 +72,18 @@ public:
   std::size_t n_rebuilds() const { return n_rebuilds_; }
 
 private:
+  void update_coefficients(const ContactParameters &cp, const Particles &p);
+
   double skin_;
   bool built_ = false;
   std::vector<Pair> pairs_;
   std::vector<ContactState> states_;
   std::vector<double> overlap_;
-  std::vector<PairForce> results_;
-  // For each particle, the candidate pairs it belongs to (CSR, pair indices ascending).
-  std::vector<std::uint32_t> gather_start_, gather_pair_;
+  static constexpr int n_blocks = 2;
+  std::vector<Vec3> block_force_, block_torque_; // the second block's sums
+  std::vector<PairCoefficients> coefficients_;
+  ContactParameters coefficient_parameters_; // the parameters coefficients_ were computed with
+  bool coefficients_valid_ = false;
   std::vector<Vec3> x_at_build_;
   std::vector<std::uint8_t> include_at_build_;
   std::size_t n_rebuilds_ = 0;

@@ -10,28 +10,6 @@ namespace roche::dem {
 
 namespace {
 constexpr double pi = 3.14159265358979323846;
-
-/// Keep a stored spring vector in the current tangent plane (normal n) without changing its
-/// length: the contact has rotated, the spring rotates with it.
-inline void rotate_into_plane(Vec3 &s, const Vec3 &n) {
-  const double len2 = s.squaredNorm();
-  if (len2 == 0)
-    return;
-  s -= s.dot(n) * n;
-  const double l2 = s.squaredNorm();
-  if (l2 > 0)
-    s *= std::sqrt(len2 / l2);
-}
-
-/// Cap a trial force/torque `trial` of a spring-dashpot at `limit`; on slip the spring is set
-/// to hold exactly the capped value (spring = -capped / stiffness).
-inline void coulomb_cap(Vec3 &trial, Vec3 &spring, double stiffness, double limit) {
-  const double t = trial.norm();
-  if (t > limit) {
-    trial *= (t > 0 ? limit / t : 0.0);
-    spring = -trial / stiffness;
-  }
-}
 } // namespace
 
 void ContactParameters::validate(bool check_stiffness) const {
@@ -69,89 +47,32 @@ double contact_duration(double stiffness, double reduced_mass, double restitutio
   return pi / std::sqrt(stiffness / reduced_mass * (1 - z * z));
 }
 
-PairForce contact_force(const ContactParameters &p, const PairKinematics &k, ContactState &state,
-                        double dt) {
-  PairForce out;
-  const Vec3 d = k.xj - k.xi;
-  const double dist = d.norm();
-  out.overlap = k.ri + k.rj - dist;
-  if (out.overlap < 0 || dist == 0) {
-    state.reset();
-    return out;
-  }
-  out.touching = true;
-  const Vec3 n = d / dist; // from i to j
-  const double delta = out.overlap;
-
-  // Lever arms to the common contact point, half-way through the overlap.
-  const Vec3 li = (k.ri - 0.5 * delta) * n;
-  const Vec3 lj = -(k.rj - 0.5 * delta) * n;
-  // Velocity of i's contact point relative to j's: for the springs (u) and dashpots (ud).
-  const Vec3 u = (k.vi + k.wi.cross(li)) - (k.vj + k.wj.cross(lj));
-  const Vec3 ut = u - u.dot(n) * n;
-  const Vec3 ud = (k.vdi + k.wdi.cross(li)) - (k.vdj + k.wdj.cross(lj));
-  const double un = ud.dot(n); // > 0 approaching
-  const Vec3 udt = ud - un * n;
-
-  const double mu = k.mi * k.mj / (k.mi + k.mj);
+PairCoefficients pair_coefficients(const ContactParameters &p, double ri, double rj, double mi,
+                                   double mj, double Ii, double Ij) {
+  PairCoefficients c;
+  const double mu = mi * mj / (mi + mj);
   const double kn = p.normal_stiffness;
   const double zn = p.normal_damping >= 0 ? p.normal_damping : damping_ratio(p.normal_restitution);
   const double zt =
       p.tangential_damping >= 0 ? p.tangential_damping : damping_ratio(p.tangential_restitution);
-  const double cn = 2.0 * zn * std::sqrt(mu * kn);
+  c.cn = 2.0 * zn * std::sqrt(mu * kn);
+  c.fc = cohesive_force(p.cohesion, p.shape_parameter, ri, rj);
+  // Effective tangential mass of two solid spheres: 2 mu / 7.
+  c.kt = p.tangential_stiffness();
+  c.ct = 2.0 * zt * std::sqrt(c.kt * 2.0 * mu / 7.0);
+  c.patch = p.shape_parameter * effective_radius(ri, rj);
+  c.kr = c.kt * c.patch * c.patch;
+  c.kq = 0.5 * c.kt * c.patch * c.patch;
+  const double I_red = Ii * Ij / (Ii + Ij);
+  c.cr = 2.0 * zt * std::sqrt(c.kr * I_red);
+  c.cq = 2.0 * zt * std::sqrt(c.kq * I_red);
+  return c;
+}
 
-  // Normal: spring + dashpot, plus cohesion pulling i toward j.
-  const double elastic_normal = kn * delta;
-  const double fc = cohesive_force(p.cohesion, p.shape_parameter, k.ri, k.rj);
-  Vec3 force = (-(elastic_normal + cn * un) + fc) * n;
-
-  // Tangential spring-dashpot-slider. Effective tangential mass of two solid spheres: 2 mu / 7.
-  const double kt = p.tangential_stiffness();
-  const double ct = 2.0 * zt * std::sqrt(kt * 2.0 * mu / 7.0);
-  rotate_into_plane(state.tangential, n);
-  state.tangential += ut * dt;
-  Vec3 ft = -kt * state.tangential - ct * udt;
-  coulomb_cap(ft, state.tangential, kt, p.static_friction * elastic_normal);
-  force += ft;
-
-  out.force_i = force;
-  out.torque_i = li.cross(ft);
-  out.torque_j = lj.cross(-ft);
-
-  // Rolling and twisting: angular springs on the relative rotation, patch radius beta r_eff.
-  const double patch = p.shape_parameter * effective_radius(k.ri, k.rj);
-  const double kr = kt * patch * patch;
-  const double kq = 0.5 * kt * patch * patch;
-  const double I_red = k.Ii * k.Ij / (k.Ii + k.Ij);
-  const Vec3 wrel = k.wi - k.wj;
-  const double wn = wrel.dot(n);
-  const Vec3 wroll = wrel - wn * n;
-  const Vec3 wdrel = k.wdi - k.wdj;
-  const double wdn = wdrel.dot(n);
-  const Vec3 wdroll = wdrel - wdn * n;
-
-  if (p.rolling_friction > 0) {
-    const double cr = 2.0 * zt * std::sqrt(kr * I_red);
-    rotate_into_plane(state.rolling, n);
-    state.rolling += wroll * dt;
-    Vec3 mr = -kr * state.rolling - cr * wdroll;
-    coulomb_cap(mr, state.rolling, kr, p.rolling_friction * elastic_normal * patch);
-    out.torque_i += mr;
-    out.torque_j -= mr;
-  }
-  if (p.twisting_friction > 0) {
-    const double cq = 2.0 * zt * std::sqrt(kq * I_red);
-    state.twisting += wn * dt;
-    double mq = -kq * state.twisting - cq * wdn;
-    const double limit = p.twisting_friction * elastic_normal * patch;
-    if (std::abs(mq) > limit) {
-      mq = std::copysign(limit, mq);
-      state.twisting = -mq / kq;
-    }
-    out.torque_i += mq * n;
-    out.torque_j -= mq * n;
-  }
-  return out;
+PairForce contact_force(const ContactParameters &p, const PairKinematics &k, ContactState &state,
+                        double dt) {
+  const PairCoefficients c = pair_coefficients(p, k.ri, k.rj, k.mi, k.mj, k.Ii, k.Ij);
+  return contact_force_kernel(p, c, k, state, dt);
 }
 
 double contact_elastic_energy(const ContactParameters &p, const PairKinematics &k,

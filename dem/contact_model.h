@@ -80,13 +80,43 @@ inline PairKinematics make_kinematics(const Vec3 &xi, const Vec3 &xj, const Vec3
   return PairKinematics{xi, xj, vi, vj, wi, wj, ri, rj, mi, mj, Ii, Ij, vi, vj, wi, wj};
 }
 
+/// The coefficients of the contact law that depend only on the two spheres and the parameters
+/// (reduced masses, dashpot coefficients, contact-patch radius, angular stiffnesses, cohesive
+/// force). The neighbour list computes them once per pair and build instead of every step (four
+/// square roots and three divisions per contact and step); the values are bit-for-bit those the
+/// law would compute itself, so results do not change.
+struct PairCoefficients {
+  double cn = 0;    ///< normal dashpot [N s m^-1]
+  double kt = 0;    ///< tangential stiffness [N m^-1]
+  double ct = 0;    ///< tangential dashpot [N s m^-1]
+  double patch = 0; ///< contact-patch radius beta r_eff [m]
+  double kr = 0;    ///< rolling stiffness [N m rad^-1]
+  double kq = 0;    ///< twisting stiffness [N m rad^-1]
+  double cr = 0;    ///< rolling dashpot [N m s rad^-1]
+  double cq = 0;    ///< twisting dashpot [N m s rad^-1]
+  double fc = 0;    ///< cohesive force [N]
+};
+
+/// `p` must have been prepare()d (damping ratios cached).
+PairCoefficients pair_coefficients(const ContactParameters &p, double ri, double rj, double mi,
+                                   double mj, double Ii, double Ij);
+
 /// Evaluate the contact law for one pair over a time step dt [s], updating the spring history
 /// `state` (reset when the spheres are apart). dt = 0 evaluates without advancing the springs.
 PairForce contact_force(const ContactParameters &p, const PairKinematics &k, ContactState &state,
                         double dt);
+
+/// The same with the pair's coefficients given: the body of the law, inline for the neighbour
+/// list's hot loop. `Kinematics` has the members of PairKinematics (values or references: the
+/// hot loop passes references, so nothing is copied).
+template <class Kinematics>
+PairForce contact_force_kernel(const ContactParameters &p, const PairCoefficients &c,
+                               const Kinematics &k, ContactState &state, double dt);
 
 /// Elastic energy stored in one contact [J] (normal, tangential, rolling and twisting springs).
 double contact_elastic_energy(const ContactParameters &p, const PairKinematics &k,
                               const ContactState &state);
 
 } // namespace roche::dem
+
+#include "dem/contact_model_inline.h"

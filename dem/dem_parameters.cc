@@ -47,9 +47,12 @@ void DemParameters::declare_parameters(dealii::ParameterHandler &prm) {
   prm.declare_entry("Opening angle", "0.5", Double(0, 1.5), "Barnes-Hut theta.");
   prm.declare_entry("Multipole order", "quadrupole", Selection("monopole|quadrupole"),
                     "Cell moments used by the tree.");
-  prm.declare_entry("Gravity refresh interval (steps)", "50", Integer(1),
+  prm.declare_entry("Gravity refresh interval (steps)", "200", Integer(1),
                     "Steps between self-gravity evaluations (the field is kept in the "
-                    "co-rotating frame, where the body is at rest, in between).");
+                    "co-rotating frame, where the body is at rest, in between). At 200 the "
+                    "stored field differs from a fresh one by 1.7e-4 (median) just before a "
+                    "refresh on the 5500-particle Phobos pile, less than the tree's own error "
+                    "(docs/dem.md).");
   // Orbit protocol.
   prm.declare_entry("Start distance (primary radii)", "2.76", Double(1),
                     "d0 of the circular synchronous orbit (Phobos today: 2.76).");
@@ -76,15 +79,24 @@ void DemParameters::declare_parameters(dealii::ParameterHandler &prm) {
                     "Particles farther than this from the body's centre do not collide.");
   prm.declare_entry("Maximum orbits", "2000", Integer(1), "Safety stop.");
   prm.declare_entry("Wall-clock limit (h)", "0", Double(0), "Stop after this; 0: none.");
+  prm.declare_entry("Stop at first loss", "false", Bool(),
+                    "Stop after the first orbit whose largest clump lost a particle (the "
+                    "stripping distance only: for studies that do not need the disruption).");
   // Construction and run.
   prm.declare_entry("Settling friction", "0.5", Double(0),
                     "mu_s while the random packing settles (no rolling/twisting resistance).");
   prm.declare_entry("Settling restitution", "0.1", Double(0, 1),
                     "e_n and e_t while settling (strong damping).");
   prm.declare_entry("Seed", "1", Integer(0), "Random seed of the packing.");
+  prm.declare_entry("Pile file", "", Anything(),
+                    "If set: read the built rubble pile from this file when it was built with "
+                    "the same shape, sizes, density, seed and contact law, else build it and "
+                    "write it there (settling is the most expensive part of a short run). "
+                    "Relative paths are relative to the working directory.");
   prm.declare_entry("Threads", "0", Integer(0),
-                    "OpenMP threads; 0: OMP_NUM_THREADS or all cores. Results are deterministic "
-                    "for a given seed and thread count.");
+                    "OpenMP threads; 0: OMP_NUM_THREADS or all cores. Results are the same, bit "
+                    "for bit, with 1 and 2 threads. On a machine shared with other jobs run with "
+                    "OMP_WAIT_POLICY=passive (docs/dem.md).");
   prm.leave_subsection();
 }
 
@@ -125,6 +137,8 @@ void DemParameters::parse_parameters(dealii::ParameterHandler &prm) {
   settling_restitution = prm.get_double("Settling restitution");
   seed = static_cast<std::uint64_t>(prm.get_integer("Seed"));
   threads = static_cast<unsigned>(prm.get_integer("Threads"));
+  stop_at_first_loss = prm.get_bool("Stop at first loss");
+  pile_file = prm.get("Pile file");
   prm.leave_subsection();
 
   if (!(contact.normal_restitution > 0))
@@ -181,6 +195,7 @@ ProtocolSettings DemParameters::protocol_settings(double GM, double primary_radi
   p.max_orbits = max_orbits;
   if (wall_limit > 0)
     p.wall_limit = wall_limit;
+  p.stop_at_first_loss = stop_at_first_loss;
   p.G = gravity.G;
   return p;
 }

@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <cstdint>
+#include <string>
 
 namespace roche::dem {
 
@@ -19,7 +20,7 @@ struct DemParameters {
   double max_overlap = 0.01;
   unsigned steps_per_contact = 30;
   GravitySettings gravity;
-  unsigned gravity_refresh = 50;
+  unsigned gravity_refresh = 200;
   double start_distance = 2.76;  ///< [primary radii]
   double end_distance = 1.8;     ///< [primary radii]
   double switch_distance = 2.25; ///< [primary radii]
@@ -36,6 +37,8 @@ struct DemParameters {
   double settling_restitution = 0.1;
   unsigned max_orbits = 2000;
   double wall_limit = 0; ///< [s]; 0: none
+  bool stop_at_first_loss = false;
+  std::string pile_file; ///< read the pile from here if it matches, else build and write it
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   /// Throws InputError naming the parameter (DEM/...) on impossible values.

@@ -20,7 +20,11 @@ struct GravitySettings {
   double opening_angle = 0.5; ///< Barnes-Hut theta: a cell of size b is accepted at distance
                               ///< r when b < theta r
   int multipole_order = 2;    ///< 0: monopole, 2: monopole + quadrupole
-  double G = 6.67430e-11;     ///< CODATA 2018, as base/constants.h
+  /// Tree walk: one walk per group of at most this many particles (a tree node), with the
+  /// opening criterion applied to the group's nearest point (conservative: every member sees
+  /// cells at least as far as the per-particle walk would require); 0: one walk per particle.
+  unsigned group_size = 32;
+  double G = 6.67430e-11; ///< CODATA 2018, as base/constants.h
 };
 
 /// Softened pair acceleration factor: a_i = G m_j f(r, s) (x_j - x_i).

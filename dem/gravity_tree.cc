@@ -164,6 +164,13 @@ Vec3 GravityTree::acceleration_at(const Particles &p, const Vec3 &x, double r_pr
 }
 
 void GravityTree::accelerations(const Particles &p, std::vector<Vec3> &acc) const {
+  if (settings_.group_size > 0)
+    accelerations_grouped(p, acc);
+  else
+    accelerations_per_particle(p, acc);
+}
+
+void GravityTree::accelerations_per_particle(const Particles &p, std::vector<Vec3> &acc) const {
   acc.assign(p.size(), Vec3::Zero());
   const long long n = static_cast<long long>(order_.size());
   // Walk in tree order: neighbouring targets share most of their walk (cache friendly).

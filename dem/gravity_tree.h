@@ -5,6 +5,9 @@
 // of mass near the cell's edge) and no particle in it is within softening range
 // (r - b_max > r_target + r_max,cell); otherwise it is opened, and leaves are summed directly
 // with the softened pair law of dem/gravity.h.
+// accelerations() walks the tree once per group of nearby particles (Barnes 1990) rather than
+// once per particle (dem/gravity_group_walk.cc): the walk's cost is shared by the group, and
+// the criterion, applied to the group's nearest point, is conservative for every member.
 #include "dem/gravity.h"
 
 #include <array>
@@ -19,10 +22,14 @@ public:
       : settings_(settings)
       , leaf_size_(leaf_size) {}
 
+  /// New settings (opening angle, multipole order, G); takes effect at the next build().
+  void configure(const GravitySettings &settings) { settings_ = settings; }
   void build(const Particles &p);
   /// Accelerations of all alive particles [m s^-2] (dead particles get 0). Threaded; the
-  /// result does not depend on the thread count.
+  /// result does not depend on the thread count. Grouped walk unless settings.group_size = 0.
   void accelerations(const Particles &p, std::vector<Vec3> &acc) const;
+  /// The same with one walk per particle (the reference for the grouped walk).
+  void accelerations_per_particle(const Particles &p, std::vector<Vec3> &acc) const;
   /// Acceleration at an arbitrary point (no particle excluded, softening with radius r_probe).
   Vec3 acceleration_at(const Particles &p, const Vec3 &x, double r_probe,
                        long long exclude = -1) const;
@@ -43,6 +50,9 @@ private:
   };
   std::int32_t build_node(const Particles &p, std::uint32_t begin, std::uint32_t end,
                           const Vec3 &centre, double half, int depth);
+  /// Nodes that head the walk groups: the largest nodes with at most `size` particles.
+  std::vector<std::int32_t> groups(unsigned size) const;
+  void accelerations_grouped(const Particles &p, std::vector<Vec3> &acc) const;
 
   GravitySettings settings_;
   unsigned leaf_size_;

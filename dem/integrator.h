@@ -12,7 +12,9 @@
 // the body is at rest) is reused.
 #include "dem/contact_list.h"
 #include "dem/gravity.h"
+#include "dem/gravity_tree.h"
 #include "dem/orbit_frame.h"
+#include "dem/step_profile.h"
 
 #include <cstdint>
 #include <limits>
@@ -40,8 +42,8 @@ public:
   /// Advance one step.
   void step();
   void advance(std::size_t n_steps);
-  /// Re-evaluate forces now, after positions/velocities or the frame were changed by hand.
-  /// history = false also forgets the contact springs.
+  /// Re-evaluate forces now, after positions/velocities, masses or the frame were changed by
+  /// hand. history = false also forgets the contact springs.
   void refresh(bool keep_history = true);
 
   Particles &particles() { return p_; }
@@ -61,6 +63,9 @@ public:
   double time() const { return time_; }
   std::uint64_t n_steps() const { return steps_; }
   std::size_t n_removed() const { return removed_; }
+  /// Wall-clock time per phase since construction or the last reset_profile().
+  const StepProfile &profile() const { return profile_; }
+  void reset_profile() { profile_ = StepProfile{}; }
   double removed_mass() const { return removed_mass_; }
 
   /// Translational + rotational kinetic energy in the frame [J].
@@ -72,16 +77,25 @@ public:
   Vec3 angular_momentum() const;
 
 private:
-  void compute_accelerations(bool force_gravity);
-  void half_kick(double h, bool before_drift);
+  /// Forces and accelerations at the current positions; kick > 0 then applies the closing
+  /// C(kick) K(kick) of the step in the same pass over the particles. prepared: step() has
+  /// already set the collision flags and the dashpot velocities and found whether the
+  /// neighbour list must be rebuilt (`rebuild`).
+  void compute_accelerations(bool force_gravity, double kick = 0, bool prepared = false,
+                             bool rebuild = false);
+  void evaluate_gravity();
+  void update_inverse_masses();
 
   Particles p_;
   ContactParameters contact_;
   IntegratorSettings settings_;
   OrbitFrame frame_;
   ContactList contacts_;
+  GravityTree tree_; // kept between evaluations to reuse its storage
+  StepProfile profile_;
   std::vector<Vec3> gravity_, acc_, alpha_, force_, torque_, vpred_, wpred_;
-  std::vector<std::uint8_t> collisional_;
+  std::vector<double> inv_mass_, inv_inertia_; // multiplications instead of divisions per step
+  std::vector<std::uint8_t> collisional_, entered_;
   double time_ = 0;
   std::uint64_t steps_ = 0;
   std::uint64_t since_gravity_ = 0;

@@ -12,6 +12,8 @@
 // Without a primary (has_primary = false) and n = 0 the frame is inertial (tests, settling).
 #include "dem/particles.h"
 
+#include <cmath>
+
 namespace roche::dem {
 
 struct OrbitFrame {
@@ -37,6 +39,34 @@ struct OrbitFrame {
   /// Position and velocity relative to the primary in inertial axes momentarily aligned with
   /// the frame's: r = x - P, u = v + n z^ x (x - P).
   void to_primary_centred(const Vec3 &x, const Vec3 &v, Vec3 &r, Vec3 &u) const;
+};
+
+/// OrbitFrame::acceleration() for many points, inline: what does not depend on the point (n^2,
+/// the primary's pull on the origin) is computed once. Bit-for-bit the same values.
+class FrameField {
+public:
+  explicit FrameField(const OrbitFrame &f)
+      : w2_(f.omega * f.omega)
+      , GM_(f.GM)
+      , has_primary_(f.has_primary)
+      , P_(f.primary())
+      , origin_pull_(f.has_primary ? Vec3(f.primary() / (f.distance * f.distance * f.distance))
+                                   : Vec3::Zero()) {}
+  Vec3 operator()(const Vec3 &x) const {
+    Vec3 a(w2_ * x[0], w2_ * x[1], 0.0);
+    if (has_primary_) {
+      const Vec3 s = P_ - x;
+      const double s2 = s.squaredNorm();
+      const double s3 = s2 * std::sqrt(s2);
+      a += GM_ * (s / s3 - origin_pull_);
+    }
+    return a;
+  }
+
+private:
+  double w2_, GM_;
+  bool has_primary_;
+  Vec3 P_, origin_pull_;
 };
 
 } // namespace roche::dem

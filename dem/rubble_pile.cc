@@ -4,6 +4,7 @@
 #include "dem/diagnostics.h"
 #include "dem/integrator.h"
 #include "dem/size_distribution.h"
+#include "dem/spatial_order.h"
 
 #include <algorithm>
 #include <chrono>
@@ -86,7 +87,7 @@ Vec3 centre_of_mass(const Particles &p) {
 
 PileShape PileShape::ellipsoid(double a, double b, double c) {
   PileShape s;
-  s.semiaxes = {a, b, c};
+  s.semiaxes = {{a, b, c}};
   s.volume = four_thirds_pi * a * b * c;
   return s;
 }
@@ -196,6 +197,7 @@ RubblePile build_rubble_pile(const PileShape &shape, const RubblePileSettings &s
     say(s.log, m.str());
   }
   Particles p = random_loose_packing(radii, R0, rng);
+  sort_spatially(p, 2 * rmax);
   const double rho_p0 = s.bulk_density / guess_packing;
   p.set_density(rho_p0);
   pile.settling_particles = static_cast<unsigned>(p.size());
@@ -262,6 +264,7 @@ RubblePile build_rubble_pile(const PileShape &shape, const RubblePileSettings &s
       body.add(p.x[i] - c, Vec3::Zero(), p.radius[i], 0.0);
   if (body.size() < 2)
     throw ComputationError("DEM: carving left fewer than two particles");
+  sort_spatially(body, 2 * rmax); // the settled order, once more (the sphere has collapsed)
   pile.particle_density = s.bulk_density * shape.volume / body.total_volume();
   body.set_density(pile.particle_density);
 

@@ -19,7 +19,7 @@ namespace roche::dem {
 /// The body's shape in the body frame (origin at its centre of mass).
 struct PileShape {
   const mesh::TriangleSurface *surface = nullptr; ///< closed surface, or null for the ellipsoid
-  std::array<double, 3> semiaxes{0, 0, 0};        ///< [m], used when surface is null
+  std::array<double, 3> semiaxes{{0, 0, 0}};      ///< [m], used when surface is null
   double volume = 0;                              ///< [m^3]
 
   static PileShape ellipsoid(double a, double b, double c);

@@ -13,6 +13,7 @@
 #include "dem/dem_parameters.h"
 #include "dem/orbit_protocol.h"
 #include "dem/orbital_elements.h"
+#include "dem/pile_io.h"
 #include "dem/rubble_pile.h"
 
 #include <omp.h>
@@ -21,8 +22,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace roche::app {
@@ -115,7 +118,29 @@ public:
     pile_settings.log = [](const std::string &m) { std::cout << m << std::endl; };
     std::cout << "DEM cross-check: " << system.body.name << " around " << system.primary.name
               << ", " << threads << " thread(s)" << std::endl;
-    const dem::RubblePile pile = dem::build_rubble_pile(shape, pile_settings);
+    if (threads > 1 && !std::getenv("OMP_WAIT_POLICY"))
+      // The OpenMP runtime reads it at start-up, so it can only be suggested here.
+      std::cout << "note: if other jobs share the cores, run with OMP_WAIT_POLICY=passive: "
+                   "threads spinning at the end of each loop then take the cores their partners "
+                   "need (measured: 3-6x slower than 1 thread; docs/dem.md)"
+                << std::endl;
+    // The pile: from DEM/Pile file when it was built from the same inputs, else built (and
+    // written there, if a file is named).
+    const std::string shape_name =
+        (system.shape.ellipsoid_semiaxes ? std::string("ellipsoid") : system.shape.surface.source) +
+        " volume=" + std::to_string(shape.volume);
+    const std::string key = dem::pile_key(pile_settings, shape_name);
+    std::optional<dem::RubblePile> cached;
+    if (!dp.pile_file.empty())
+      cached = dem::read_matching_pile(dp.pile_file, key);
+    const bool pile_loaded = cached.has_value();
+    const dem::RubblePile pile =
+        pile_loaded ? std::move(*cached) : dem::build_rubble_pile(shape, pile_settings);
+    if (pile_loaded)
+      std::cout << "rubble pile read from " << dp.pile_file << ": " << pile.particles.size()
+                << " particles" << std::endl;
+    else if (!dp.pile_file.empty())
+      dem::write_pile(dp.pile_file, pile, key);
 
     dem::ContactParameters material = dp.contact;
     material.normal_stiffness = pile.scales.normal_stiffness;
@@ -125,6 +150,17 @@ public:
     is.gravity_refresh = dp.gravity_refresh;
     is.collision_radius = dp.collision_radius * shape.bounding_radius();
     dem::DemSystem sys(pile.particles, material, is);
+    {
+      // The stored self-gravity field is reused for refresh x dt seconds; the stripping
+      // distance shifts outward once that exceeds ~150-300 s (docs/dem.md, Performance).
+      const double age = dp.gravity_refresh * pile.scales.time_step;
+      if (age > 100)
+        std::cout << "note: self-gravity is refreshed every " << dp.gravity_refresh
+                  << " steps = " << age
+                  << " s; stripping distances shift outward beyond ~150 s (docs/dem.md): "
+                     "consider DEM/Gravity refresh interval (steps) <= "
+                  << static_cast<unsigned>(100 / pile.scales.time_step) << std::endl;
+    }
     auto ps = dp.protocol_settings(system.primary.GM, R1);
     ps.max_time_step = pile.scales.time_step;
     dem::OrbitProtocol protocol(sys, ps);
@@ -171,6 +207,8 @@ public:
     inputs["lost_mass_fraction_at_disruption"] = dp.stop_lost_fraction;
     inputs["clump_linking_factor"] = dp.linking_factor;
     inputs["seed"] = static_cast<unsigned long>(dp.seed);
+    inputs["stop_at_first_loss"] = dp.stop_at_first_loss;
+    inputs["pile_file"] = dp.pile_file;
     summary["inputs"] = inputs;
     Json built = Json::object();
     built["packing_fraction"] = pile.packing_fraction;
@@ -184,6 +222,8 @@ public:
     built["contact_duration_s"] = pile.scales.contact_duration;
     built["time_step_s"] = pile.scales.time_step;
     built["build_s"] = pile.build_seconds;
+    built["loaded_from_file"] = pile_loaded;
+    built["gravity_field_age_s"] = dp.gravity_refresh * pile.scales.time_step;
     summary["rubble_pile"] = built;
     const auto write_summary = [&] {
       summary["wall_s"] = seconds_since(t_start);
@@ -258,6 +298,23 @@ public:
     summary["initial_contact_number"] = result.initial_contact_number;
     summary["stop_reason"] = result.stop_reason;
     summary["orbits"] = static_cast<unsigned long>(result.records.size());
+    summary["protocol_wall_s"] = result.wall;
+    {
+      // Where the protocol's time went (thread CPU seconds per phase, dem/step_profile.h).
+      const auto &pr = sys.profile();
+      Json prof = Json::object();
+      prof["steps"] = static_cast<unsigned long>(pr.steps);
+      prof["gravity_evaluations"] = static_cast<unsigned long>(pr.gravity_evaluations);
+      prof["list_rebuilds"] = static_cast<unsigned long>(pr.rebuilds);
+      prof["neighbours_s"] = pr.neighbours;
+      prof["contacts_s"] = pr.contacts;
+      prof["gather_s"] = pr.gather;
+      prof["gravity_build_s"] = pr.gravity_build;
+      prof["gravity_walk_s"] = pr.gravity_walk;
+      prof["integration_s"] = pr.integration;
+      prof["total_s"] = pr.total();
+      summary["step_profile"] = prof;
+    }
     write_summary();
 
     std::printf("\nDEM %s: %zu particles, packing %.3f, contact number %.2f\n",

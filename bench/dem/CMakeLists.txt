@@ -15,3 +15,11 @@ roche_use_dealii(bench_dem_phobos_direct)
 set_target_properties(bench_dem_phobos_direct PROPERTIES OUTPUT_NAME bench_dem_phobos
                                                          RUNTIME_OUTPUT_DIRECTORY
                                                          ${PROJECT_BINARY_DIR}/bench/dem)
+
+# Kernel timings on a saved pile (minimum thread CPU time of repeats, one thread):
+#   build/bench/dem/bench_dem_kernels --load-pile pile.txt
+add_executable(bench_dem_kernels bench_dem_kernels.cc)
+target_link_libraries(bench_dem_kernels PRIVATE roche_dem)
+roche_use_dealii(bench_dem_kernels)
+set_target_properties(bench_dem_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                   ${PROJECT_BINARY_DIR}/bench/dem)

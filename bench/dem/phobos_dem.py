@@ -8,7 +8,17 @@ measured cost per simulated second and the simulated time the protocol needs fro
 distance down to the paper's disruption distance (2.09 R_M), with `--events` hold periods of ten
 orbits each.
 
+The estimate is given twice: from the wall time of the partial run (what it cost on the
+machine as it was, other jobs included) and from the thread CPU time of its time steps
+(dem-summary.json's step_profile: what it costs on an otherwise idle machine with the same
+number of threads, when the threads are not descheduled).
+
 usage: phobos_dem.py [--roche build/bin/roche] [--output DIR] [--hours H] [--threads N]
+                     [--pile-file FILE] [--passive]
+  --pile-file: DEM/Pile file (read the pile from FILE if it was built from the same inputs,
+               else build it and write it there): repeated partial runs skip the ~4 min build.
+  --passive:   OMP_WAIT_POLICY=passive, for a machine busy with other jobs (2 threads spinning
+               there are slower than 1 thread; on an idle machine spinning is faster).
 """
 import argparse
 import csv
@@ -53,6 +63,10 @@ def main():
                     help="hold periods assumed for the estimate (paper: several shedding events)")
     ap.add_argument("--disruption", type=float, default=2.09,
                     help="disruption distance assumed for the estimate [R_M] (paper: 2.09)")
+    ap.add_argument("--pile-file", default="",
+                    help="DEM/Pile file: reuse the rubble pile built by an earlier run")
+    ap.add_argument("--passive", action="store_true",
+                    help="OMP_WAIT_POLICY=passive: for a machine shared with other jobs")
     args = ap.parse_args()
 
     cmd = [args.roche, "dem", args.case, "--output", args.output, "--no-plots"]
@@ -60,10 +74,24 @@ def main():
         cmd += ["--set", "DEM/Wall-clock limit (h)=%g" % args.hours]
     if args.threads > 0:
         cmd += ["--set", "DEM/Threads=%d" % args.threads]
+    if args.pile_file:
+        cmd += ["--set", "DEM/Pile file=%s" % os.path.abspath(args.pile_file)]
     print(" ".join(cmd), flush=True)
     t0 = time.time()
-    rc = subprocess.call(cmd)
+    load0 = os.getloadavg()[0]
+    # --passive: threads that wait at the end of a parallel loop sleep instead of spinning. On
+    # a machine busy with other jobs a spinning thread takes the core its descheduled partner
+    # needs (measured at load 3: 2 threads 4.9-8.3 ms per step spinning, 1.2-1.4 ms passive, 1
+    # thread 1.4-1.8 ms); on an idle machine sleeping costs most of the gain (2 threads 0.65 ms
+    # spinning, 1.2 ms passive, 1 thread 1.2 ms). An OMP_WAIT_POLICY in the environment wins.
+    env = dict(os.environ)
+    if args.passive:
+        env.setdefault("OMP_WAIT_POLICY", "passive")
+    print("OMP_WAIT_POLICY=%s, load average %.1f" % (env.get("OMP_WAIT_POLICY", "(default)"),
+                                                      os.getloadavg()[0]), flush=True)
+    rc = subprocess.call(cmd, env=env)
     wall = time.time() - t0
+    load1 = os.getloadavg()[0]
     if rc != 0:
         print("roche dem failed with exit code %d" % rc)
         return rc
@@ -92,8 +120,20 @@ def main():
         print("  measured: %d orbits, %.2f simulated days in %.0f s -> %.3f s wall per simulated "
               "second" % (len(rows), sim_t / 86400, run_wall, per_sim_s))
         print("  estimate for the full protocol to %.2f R_M (%d orbits incl. %d holds of %d): "
-              "%.1f h + build" % (args.disruption, need_orbits, args.events,
-                                  inputs["orbits_to_hold"], need_t * per_sim_s / 3600))
+              "%.1f h + build (from wall time; load average %.1f at the start, %.1f at the end)"
+              % (args.disruption, need_orbits, args.events, inputs["orbits_to_hold"],
+                 need_t * per_sim_s / 3600, load0, load1))
+        prof = summary.get("step_profile")
+        if prof and prof.get("steps"):
+            cpu_per_step = prof["total_s"] / prof["steps"]
+            dt = summary["rubble_pile"]["time_step_s"]
+            need_steps = need_t / dt
+            print("  thread CPU time per step %.3f ms (%.3f us per particle and step, %d "
+                  "threads): full protocol %.3g steps -> %.1f h + build if the threads are not "
+                  "descheduled" % (1e3 * cpu_per_step,
+                                   1e6 * cpu_per_step / summary["n_particles"],
+                                   summary["threads"], need_steps,
+                                   need_steps * cpu_per_step / 3600))
     return 0
 
 

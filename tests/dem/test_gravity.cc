@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 using namespace roche::dem;
 
@@ -54,9 +57,47 @@ TEST(DemGravity, TreeMatchesDirectSum) {
       const double med = median(err);
       std::printf("[dem] tree order %d theta %.1f: median rel. error %.2e, max %.2e\n", order,
                   theta, med, *std::max_element(err.begin(), err.end()));
-      if (order == 2 && theta == 0.5)
+      if (order == 2 && theta == 0.5) {
         EXPECT_LT(med, 1e-3);
+      }
     }
+}
+
+// The grouped walk (the default: one walk per group of <= 32 particles, criterion applied to the
+// group's nearest point) is conservative: its median and largest errors are below the
+// per-particle walk's at the same opening angle (measured on this ball: median 2.3e-4 against
+// 5.7e-4 at theta = 0.5), and its result does not depend on the thread count.
+TEST(DemGravity, GroupedWalkIsConservative) {
+  const int threads_before = omp_get_max_threads();
+  const Particles p = random_ball(3000, 10e3, 7);
+  std::vector<Vec3> ref;
+  gravity_direct(p, 6.67430e-11, ref);
+  const auto errors = [&](const std::vector<Vec3> &acc) {
+    std::vector<double> e(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      e[i] = (acc[i] - ref[i]).norm() / ref[i].norm();
+    return std::pair{median(e), *std::max_element(e.begin(), e.end())};
+  };
+  for (double theta : {0.5, 0.7}) {
+    GravitySettings gs;
+    gs.opening_angle = theta;
+    GravityTree tree(gs);
+    tree.build(p);
+    std::vector<Vec3> grouped, single, grouped1;
+    tree.accelerations(p, grouped);
+    tree.accelerations_per_particle(p, single);
+    const auto [mg, xg] = errors(grouped);
+    const auto [ms, xs] = errors(single);
+    std::printf("[dem] theta %.1f: grouped walk median %.2e max %.2e; per particle median %.2e "
+                "max %.2e\n",
+                theta, mg, xg, ms, xs);
+    EXPECT_LT(mg, ms);
+    EXPECT_LT(xg, xs);
+    omp_set_num_threads(1);
+    tree.accelerations(p, grouped1);
+    omp_set_num_threads(threads_before);
+    EXPECT_EQ(std::memcmp(grouped.data(), grouped1.data(), grouped.size() * sizeof(Vec3)), 0);
+  }
 }
 
 // Uniform sphere: the direct sum reproduces the interior field G M r / R^3 (2 % for 3000

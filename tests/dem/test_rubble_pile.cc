@@ -62,6 +62,8 @@ TEST(DemRubblePile, FirstLossNearLongAxis) {
   material.normal_stiffness = pile.scales.normal_stiffness;
   IntegratorSettings is;
   is.time_step = pile.scales.time_step;
+  // Field reused for 50 steps = 48 s: the stripping distance shifts once the stored field is
+  // older than ~150-300 s (docs/dem.md), and this coarse pile's time step is 0.96 s.
   is.gravity_refresh = 50;
   is.collision_radius = 60e3;
   DemSystem sys(pile.particles, material, is);
@@ -101,8 +103,9 @@ TEST(DemRubblePile, FirstLossNearLongAxis) {
   // on each side, and the median particle, lie within 30 deg of the x axis.
   EXPECT_LT(median, 30.0);
   for (double a : res.first_loss_region_angle)
-    if (!std::isnan(a))
+    if (!std::isnan(a)) {
       EXPECT_LT(a, 30.0);
+    }
   // Sanity: near the rigid DEEVE's d_strip = 2.03 R_M (coarse piles shed somewhat earlier).
   EXPECT_GT(res.d_first_loss / RM, 1.95);
   EXPECT_LT(res.d_first_loss / RM, 2.40);
