@@ -19,8 +19,8 @@ namespace {
 // the mesh series converges to (its finest P2 run; that limit lies ~0.04 % beyond Holsapple's
 // volume-averaged distance for every mesh and degree, so the offset is not a mesh error).
 // DOFs = a (V/h^3)^q. Wall time of a run ~ DOFs^s (only its ratio between degrees is used).
-// PROVISIONAL: fitted on single configurations measured on a shared, loaded 2-core machine
-// before the full study ran (docs/performance.md); update them from the full study.
+// From the full study of 2026-12-13 (bench/run-all at commit 823257f, 2 cores; the real-shape
+// factor from Phobos at 4, 2.83, 2 and 1.41 km).
 struct DegreeModel {
   unsigned degree;
   double error_coefficient; // C [-]
@@ -34,8 +34,8 @@ struct DegreeModel {
 };
 constexpr DegreeModel degree_models[] = {
     // bench/run-all constants begin
-    {1, 0.01006, 2.08, 23.42, 0.723, 0.888, 0.0317, 6.475, 12.95},
-    {2, 0.004629, 2, 127.5, 0.741, 1, 0.0332, 6.475, 9.152},
+    {1, 0.002489, 1.32, 20.33, 0.751, 1.2, 0.000737, 6.475, 18.37},
+    {2, 0.0004179, 0.866, 150.3, 0.718, 1.17, 0.00281, 4.576, 12.95},
     // bench/run-all constants end
 };
 // Bias of the compliance collapse criterion (Orbit/Compliance divergence factor) against the
@@ -49,14 +49,14 @@ constexpr CriterionBias criterion_biases[] = {
     // bench/run-all bias begin
     {25, 0.0048},
     {100, 0.000991},
-    {400, 1.0e-4}, // not from the study yet: estimated from a 2 km P2 run's compliance history
-                   // bench/run-all bias end
+    {400, 6.22e-05},
+    // bench/run-all bias end
 };
 // The real shape's collapse error over the DEEVE model's at the same N (Richardson estimate on
 // cases/phobos at 2 km, docs/performance.md §3; >= 1): applied to shapes read from a file.
 constexpr double real_shape_error_factor =
     // bench/run-all shape factor begin
-    71.3
+    33.2
     // bench/run-all shape factor end
     ;
 constexpr unsigned real_shape_degree = 2;

@@ -1,7 +1,8 @@
 """Section 3 of the study: the real Phobos shape (cases/phobos) under mesh refinement.
 
-d_onset and d_collapse at three element sizes (P2, CG+GAMG, the case's defaults otherwise), a
-Richardson extrapolation f(h) = f_inf + C h^p through the three (unequal ratios allowed) for the
+d_onset and d_collapse at four element sizes (P2, CG+GAMG, the case's defaults otherwise), a
+Richardson extrapolation f(h) = f_inf + C h^p through the finest three (unequal ratios allowed;
+4, 2.83 and 2 km alone are not in the asymptotic range of d_collapse) for the
 converged value and the observed order p, and the error of the default 2 km resolution against
 the extrapolated value. When the differences change sign, no order exists and the spread of the
 three values is given as the uncertainty instead.
@@ -14,7 +15,7 @@ import references
 SECTION = "phobos"
 CASE = "cases/phobos/phobos.prm"
 # Quick: two sizes only (no extrapolation), each real-shape run costs ~30 s of fixed analysis.
-SIZES_KM = {"full": [4.0, 2.83, 2.0], "quick": [8.0, 6.0]}
+SIZES_KM = {"full": [4.0, 2.83, 2.0, 1.41], "quick": [8.0, 6.0]}
 DEFAULT_SIZE_KM = 2.0
 COLLAPSE_TOLERANCE = 2.5e-4  # [R_M], resolves the mesh differences (default 1e-3)
 RUN_TIMEOUT_S = 1200
