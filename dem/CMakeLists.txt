@@ -20,6 +20,7 @@ add_library(roche_dem STATIC
   diagnostics.cc
   orbital_elements.cc
   orbit_protocol.cc
+  checkpoint.cc
   dem_parameters.cc)
 target_link_libraries(roche_dem PUBLIC roche_base roche_mesh roche_loads roche_analytic
                                        Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -55,6 +55,23 @@ void ContactList::rebuild(const Particles &p, const std::vector<std::uint8_t> &i
   ++n_rebuilds_;
 }
 
+ContactList::State ContactList::state() const {
+  return State{built_, pairs_, states_, overlap_, x_at_build_, include_at_build_, n_rebuilds_};
+}
+
+void ContactList::restore(State s) {
+  built_ = s.built;
+  pairs_ = std::move(s.pairs);
+  states_ = std::move(s.states);
+  overlap_ = std::move(s.overlaps);
+  x_at_build_ = std::move(s.x_at_build);
+  include_at_build_ = std::move(s.include_at_build);
+  n_rebuilds_ = s.n_rebuilds;
+  block_force_.clear();
+  block_torque_.clear();
+  coefficients_valid_ = false;
+}
+
 void ContactList::reset_history() {
   for (auto &s : states_)
     s.reset();

@@ -71,6 +71,21 @@ public:
   std::size_t n_touching() const;
   std::size_t n_rebuilds() const { return n_rebuilds_; }
 
+  /// What the list carries from one step to the next (a checkpoint, dem/checkpoint.h). The
+  /// pair coefficients and the second block's sums are not part of it: the next evaluation
+  /// recomputes them, bit for bit, from the particles.
+  struct State {
+    bool built = false;
+    std::vector<Pair> pairs;
+    std::vector<ContactState> states;
+    std::vector<double> overlaps;
+    std::vector<Vec3> x_at_build;
+    std::vector<std::uint8_t> include_at_build;
+    std::size_t n_rebuilds = 0;
+  };
+  State state() const;
+  void restore(State s);
+
 private:
   void update_coefficients(const ContactParameters &cp, const Particles &p);
 

@@ -78,7 +78,14 @@ void DemParameters::declare_parameters(dealii::ParameterHandler &prm) {
   prm.declare_entry("Debris collision radius (body radii)", "4", Double(1),
                     "Particles farther than this from the body's centre do not collide.");
   prm.declare_entry("Maximum orbits", "2000", Integer(1), "Safety stop.");
-  prm.declare_entry("Wall-clock limit (h)", "0", Double(0), "Stop after this; 0: none.");
+  prm.declare_entry("Wall-clock limit (h)", "0", Double(0),
+                    "Stop after this much wall-clock time of one invocation, leaving a "
+                    "checkpoint (continue with `roche dem --resume`); 0: none.");
+  prm.declare_entry("Checkpoint interval (min)", "10", Double(0),
+                    "Write dem-checkpoint.bin in the output folder at the end of the first orbit "
+                    "after this much wall-clock time [min] since the last one, so that a killed "
+                    "run continues, bit for bit, with `roche dem --resume`; 0: only when the run "
+                    "stops at the wall-clock or orbit limit.");
   prm.declare_entry("Stop at first loss", "false", Bool(),
                     "Stop after the first orbit whose largest clump lost a particle (the "
                     "stripping distance only: for studies that do not need the disruption).");
@@ -133,6 +140,7 @@ void DemParameters::parse_parameters(dealii::ParameterHandler &prm) {
   collision_radius = prm.get_double("Debris collision radius (body radii)");
   max_orbits = static_cast<unsigned>(prm.get_integer("Maximum orbits"));
   wall_limit = prm.get_double("Wall-clock limit (h)") * 3600.0;
+  checkpoint_interval = prm.get_double("Checkpoint interval (min)") * 60.0;
   settling_friction = prm.get_double("Settling friction");
   settling_restitution = prm.get_double("Settling restitution");
   seed = static_cast<std::uint64_t>(prm.get_integer("Seed"));
@@ -195,6 +203,8 @@ ProtocolSettings DemParameters::protocol_settings(double GM, double primary_radi
   p.max_orbits = max_orbits;
   if (wall_limit > 0)
     p.wall_limit = wall_limit;
+  if (checkpoint_interval > 0)
+    p.checkpoint_interval = checkpoint_interval;
   p.stop_at_first_loss = stop_at_first_loss;
   p.G = gravity.G;
   return p;

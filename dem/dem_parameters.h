@@ -36,7 +36,8 @@ struct DemParameters {
   double settling_friction = 0.5;
   double settling_restitution = 0.1;
   unsigned max_orbits = 2000;
-  double wall_limit = 0; ///< [s]; 0: none
+  double wall_limit = 0;            ///< [s]; 0: none
+  double checkpoint_interval = 600; ///< wall-clock time between checkpoints [s]; 0: never
   bool stop_at_first_loss = false;
   std::string pile_file; ///< read the pile from here if it matches, else build and write it
 

@@ -3,6 +3,7 @@
 #include "base/errors.h"
 
 #include <cmath>
+#include <string>
 
 namespace roche::dem {
 
@@ -66,6 +67,56 @@ void DemSystem::refresh(bool keep_history) {
   contacts_.invalidate_coefficients();
   update_inverse_masses();
   compute_accelerations(true);
+}
+
+DemSystem::State DemSystem::state() const {
+  State s;
+  s.particles = p_;
+  s.contacts = contacts_.state();
+  s.frame = frame_;
+  s.time_step = settings_.time_step;
+  s.skin = settings_.skin;
+  s.gravity = gravity_;
+  s.acc = acc_;
+  s.alpha = alpha_;
+  s.time = time_;
+  s.steps = steps_;
+  s.since_gravity = since_gravity_;
+  s.removed = removed_;
+  s.removed_mass = removed_mass_;
+  s.profile = profile_;
+  return s;
+}
+
+void DemSystem::restore(State s) {
+  const std::size_t n = s.particles.size();
+  const auto &c = s.contacts;
+  if (s.gravity.size() != n || s.acc.size() != n || s.alpha.size() != n ||
+      c.states.size() != c.pairs.size() || c.overlaps.size() != c.pairs.size() ||
+      (c.built && (c.x_at_build.size() != n || c.include_at_build.size() != n)))
+    throw InputError("DEM: inconsistent system state (array sizes differ from the " +
+                     std::to_string(n) + " particles)");
+  for (const auto &pr : c.pairs)
+    if (pr.first >= n || pr.second >= n)
+      throw InputError("DEM: inconsistent system state (contact pair beyond the particles)");
+  if (!(s.time_step > 0) || !(s.skin > 0))
+    throw InputError("DEM: inconsistent system state (time step or skin not > 0)");
+  p_ = std::move(s.particles);
+  contacts_.restore(std::move(s.contacts));
+  contacts_.set_skin(s.skin);
+  frame_ = s.frame;
+  settings_.time_step = s.time_step;
+  settings_.skin = s.skin;
+  gravity_ = std::move(s.gravity);
+  acc_ = std::move(s.acc);
+  alpha_ = std::move(s.alpha);
+  time_ = s.time;
+  steps_ = s.steps;
+  since_gravity_ = s.since_gravity;
+  removed_ = s.removed;
+  removed_mass_ = s.removed_mass;
+  profile_ = s.profile;
+  update_inverse_masses();
 }
 
 void DemSystem::update_inverse_masses() {

@@ -68,6 +68,28 @@ public:
   void reset_profile() { profile_ = StepProfile{}; }
   double removed_mass() const { return removed_mass_; }
 
+  /// Everything that carries over from one step to the next (a checkpoint, dem/checkpoint.h):
+  /// with the same contact parameters and settings, a system restore()d from it continues bit
+  /// for bit as this one would. Scratch arrays (pair forces, predicted velocities, 1/m) are
+  /// recomputed from it.
+  struct State {
+    Particles particles;
+    ContactList::State contacts;
+    OrbitFrame frame;
+    double time_step = 0; ///< set per orbit by the protocol [s]
+    double skin = 0;      ///< as chosen at construction [m]
+    std::vector<Vec3> gravity, acc, alpha;
+    double time = 0;
+    std::uint64_t steps = 0;
+    std::uint64_t since_gravity = 0;
+    std::size_t removed = 0;
+    double removed_mass = 0;
+    StepProfile profile;
+  };
+  State state() const;
+  /// Throws InputError if the arrays do not match the particle count.
+  void restore(State s);
+
   /// Translational + rotational kinetic energy in the frame [J].
   double kinetic_energy() const;
   /// Elastic energy stored in all contacts [J].

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 
 namespace roche::dem {
 
@@ -69,51 +70,109 @@ void OrbitProtocol::place_on_orbit(double d, const Clump &clump, bool first) {
   sys_.refresh(true);
 }
 
-ProtocolResult OrbitProtocol::run() {
-  const auto start = std::chrono::steady_clock::now();
-  auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  ProtocolResult res;
+void OrbitProtocol::restore(ProtocolState state) {
+  if (state.started && state.prev_member.size() != sys_.particles().size())
+    throw InputError("DEM: the protocol state has " + std::to_string(state.prev_member.size()) +
+                     " particles, the system " + std::to_string(sys_.particles().size()));
+  st_ = std::move(state);
+}
+
+void OrbitProtocol::start() {
   auto &p = sys_.particles();
-  Clump clump = largest_clump(p, s_.linking_factor);
-  double d = s_.start_distance;
-  place_on_orbit(d, clump, true);
-  clump = largest_clump(p, s_.linking_factor);
+  auto &res = st_.result;
+  st_.distance = s_.start_distance;
+  place_on_orbit(st_.distance, largest_clump(p, s_.linking_factor), true);
+  const Clump clump = largest_clump(p, s_.linking_factor);
   res.initial_mass = clump.mass;
   res.initial_particles = static_cast<unsigned>(clump.members.size());
   res.initial_contact_number = mean_contact_number(sys_.contacts(), clump.is_member);
+  st_.prev_moments = clump.principal_moments;
+  st_.prev_bound = static_cast<unsigned>(clump.members.size());
+  st_.prev_member = clump.is_member;
+  st_.quiet = s_.hold_orbits;
+  st_.holding = false;
+  st_.shrink = false;
+  st_.started = true;
+}
 
-  auto record_first_loss = [&](const std::vector<Vec3> &x_start,
-                               const std::vector<std::uint8_t> &before,
-                               const std::vector<std::uint8_t> &after) {
-    Vec3 centre[2] = {Vec3::Zero(), Vec3::Zero()};
-    double mass[2] = {0, 0};
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (before[i] && !after[i]) {
-        const Vec3 &x = x_start[i];
-        res.first_loss_angles.push_back(std::acos(std::min(1.0, std::abs(x[0]) / x.norm())) *
-                                        180.0 / 3.14159265358979323846);
-        res.first_loss_positions.push_back(x);
-        const int side = x[0] >= 0 ? 0 : 1;
-        centre[side] += p.mass[i] * x;
-        mass[side] += p.mass[i];
-      }
-    for (int side = 0; side < 2; ++side)
-      if (mass[side] > 0) {
-        const Vec3 c = centre[side] / mass[side];
-        res.first_loss_region_angle[side] =
-            std::acos(std::min(1.0, std::abs(c[0]) / c.norm())) * 180.0 / 3.14159265358979323846;
-      }
+void OrbitProtocol::record_first_loss(const std::vector<Vec3> &x_start,
+                                      const std::vector<std::uint8_t> &before,
+                                      const std::vector<std::uint8_t> &after) {
+  const auto &p = sys_.particles();
+  auto &res = st_.result;
+  Vec3 centre[2] = {Vec3::Zero(), Vec3::Zero()};
+  double mass[2] = {0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (before[i] && !after[i]) {
+      const Vec3 &x = x_start[i];
+      res.first_loss_angles.push_back(std::acos(std::min(1.0, std::abs(x[0]) / x.norm())) * 180.0 /
+                                      3.14159265358979323846);
+      res.first_loss_positions.push_back(x);
+      const int side = x[0] >= 0 ? 0 : 1;
+      centre[side] += p.mass[i] * x;
+      mass[side] += p.mass[i];
+    }
+  for (int side = 0; side < 2; ++side)
+    if (mass[side] > 0) {
+      const Vec3 c = centre[side] / mass[side];
+      res.first_loss_region_angle[side] =
+          std::acos(std::min(1.0, std::abs(c[0]) / c.norm())) * 180.0 / 3.14159265358979323846;
+    }
+}
+
+ProtocolResult OrbitProtocol::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto segment = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
+  auto &res = st_.result;
+  const double wall_before = res.wall; // earlier segments
+  auto wall = [&] { return wall_before + segment(); };
+  auto &p = sys_.particles();
+  res.stop_reason.clear(); // a stop at the wall-clock or orbit limit is not final
+  if (!st_.started)
+    start();
 
-  Vec3 prev_moments = clump.principal_moments;
-  unsigned prev_bound = static_cast<unsigned>(clump.members.size());
-  std::vector<std::uint8_t> prev_member = clump.is_member;
-  unsigned quiet = s_.hold_orbits;
-  bool holding = false;
+  double last_checkpoint = 0; // segment time
+  for (;;) {
+    // Between two orbits: the state a checkpoint holds.
+    if (st_.orbit > 0) {
+      const bool out_of_time = segment() > s_.wall_limit;
+      const bool last = st_.orbit >= s_.max_orbits;
+      if (on_checkpoint &&
+          (out_of_time || last || segment() - last_checkpoint >= s_.checkpoint_interval)) {
+        res.wall = wall();
+        on_checkpoint();
+        last_checkpoint = segment();
+      }
+      if (out_of_time) {
+        res.stop_reason = "wall-clock limit";
+        break;
+      }
+      if (last) {
+        res.stop_reason = "maximum number of orbits";
+        break;
+      }
+    }
+    // The clump as the last orbit ended (a pure function of the particles, so a resumed run
+    // finds the same one).
+    Clump clump = largest_clump(p, s_.linking_factor);
+    if (st_.shrink) {
+      st_.holding = false;
+      const double d = st_.distance;
+      const double next = d - (d > s_.switch_distance + 1e-9 ? s_.step_above : s_.step_below);
+      if (next < s_.end_distance) {
+        res.stop_reason = "end distance reached";
+        break;
+      }
+      st_.distance = next;
+      st_.shrink = false;
+      place_on_orbit(next, clump, false);
+      clump = largest_clump(p, s_.linking_factor);
+    }
+    const double d = st_.distance;
+    const unsigned orbit = st_.orbit + 1;
 
-  for (unsigned orbit = 1; orbit <= s_.max_orbits; ++orbit) {
     // Positions relative to the body at the start of the orbit (where lost particles came from).
     const std::vector<Vec3> x_start = [&] {
       std::vector<Vec3> xs(p.size());
@@ -132,9 +191,9 @@ ProtocolResult OrbitProtocol::run() {
       if (!searching || lost_now || c + 1 == checks)
         continue;
       const Clump now = largest_clump(p, s_.linking_factor);
-      if (now.members.size() < prev_bound) {
+      if (now.members.size() < st_.prev_bound) {
         lost_now = true;
-        record_first_loss(x_start, prev_member, now.is_member);
+        record_first_loss(x_start, st_.prev_member, now.is_member);
       }
     }
 
@@ -153,28 +212,30 @@ ProtocolResult OrbitProtocol::run() {
     rec.moments = clump.principal_moments;
     for (int k = 0; k < 3; ++k)
       rec.max_moment_change =
-          std::max(rec.max_moment_change, std::abs(rec.moments[k] / prev_moments[k] - 1));
-    rec.event = rec.n_bound != prev_bound || rec.max_moment_change > s_.inertia_change;
+          std::max(rec.max_moment_change, std::abs(rec.moments[k] / st_.prev_moments[k] - 1));
+    rec.event = rec.n_bound != st_.prev_bound || rec.max_moment_change > s_.inertia_change;
     if (rec.event) {
-      quiet = 0;
-      holding = true;
+      st_.quiet = 0;
+      st_.holding = true;
     } else {
-      ++quiet;
+      ++st_.quiet;
     }
-    rec.quiet = quiet;
+    rec.quiet = st_.quiet;
 
     const bool first_loss = std::isnan(res.d_first_loss) && rec.n_bound < res.initial_particles;
     if (first_loss) {
       res.d_first_loss = d;
       res.t_first_loss = rec.time;
       if (res.first_loss_angles.empty())
-        record_first_loss(x_start, prev_member, clump.is_member);
+        record_first_loss(x_start, st_.prev_member, clump.is_member);
     }
     const bool disrupted = rec.lost_mass >= s_.stop_lost_fraction * res.initial_mass;
-    const bool can_shrink = !holding || quiet >= s_.hold_orbits;
+    const bool can_shrink = !st_.holding || st_.quiet >= s_.hold_orbits;
     rec.shrink = !disrupted && can_shrink;
     rec.wall = wall();
     res.records.push_back(rec);
+    res.wall = rec.wall;
+    st_.orbit = orbit;
     if (on_orbit)
       on_orbit(rec);
     if (first_loss && on_snapshot)
@@ -191,28 +252,10 @@ ProtocolResult OrbitProtocol::run() {
       res.stop_reason = "first loss";
       break;
     }
-    prev_moments = rec.moments;
-    prev_bound = rec.n_bound;
-    prev_member = clump.is_member;
-    if (rec.wall > s_.wall_limit) {
-      res.stop_reason = "wall-clock limit";
-      break;
-    }
-    if (orbit == s_.max_orbits) {
-      res.stop_reason = "maximum number of orbits";
-      break;
-    }
-    if (!rec.shrink)
-      continue;
-    holding = false;
-    const double next = d - (d > s_.switch_distance + 1e-9 ? s_.step_above : s_.step_below);
-    if (next < s_.end_distance) {
-      res.stop_reason = "end distance reached";
-      break;
-    }
-    d = next;
-    place_on_orbit(d, clump, false);
-    clump = largest_clump(p, s_.linking_factor);
+    st_.prev_moments = rec.moments;
+    st_.prev_bound = rec.n_bound;
+    st_.prev_member = clump.is_member;
+    st_.shrink = rec.shrink;
   }
   res.wall = wall();
   return res;

@@ -13,8 +13,12 @@
 // plus two particle diameters) moves with it, keeping its position and velocity relative to
 // the body; farther debris keeps its state relative to the primary (already in circumplanetary
 // orbit).
+//
+// The loop's state lives in a ProtocolState (dem/protocol_state.h), so a run can be stopped
+// between two orbits, saved with the system and continued bit for bit (dem/checkpoint.h).
 #include "dem/diagnostics.h"
 #include "dem/integrator.h"
+#include "dem/protocol_state.h"
 
 #include <functional>
 #include <limits>
@@ -41,50 +45,12 @@ struct ProtocolSettings {
   /// first particles to leave (and where they came from) are caught as they detach.
   unsigned loss_checks_per_orbit = 20;
   bool stop_at_first_loss = false;
-  double wall_limit = std::numeric_limits<double>::infinity(); ///< stop after this [s]
+  /// Stop after this much wall-clock time of one run() call (a segment of a resumed run) [s].
+  double wall_limit = std::numeric_limits<double>::infinity();
+  /// Call on_checkpoint at the end of the first orbit after this much wall-clock time since
+  /// the last call (or the start of the segment) [s]; 0: after every orbit.
+  double checkpoint_interval = std::numeric_limits<double>::infinity();
   double G = 6.67430e-11;
-};
-
-struct OrbitRecord {
-  unsigned orbit = 0;
-  double time = 0;       ///< at the end of the orbit [s]
-  double distance = 0;   ///< [m]
-  double period = 0;     ///< [s]
-  unsigned steps = 0;    ///< in this orbit
-  double bound_mass = 0; ///< largest clump [kg]
-  double lost_mass = 0;  ///< initial mass - bound mass [kg]
-  unsigned n_bound = 0;
-  unsigned n_removed = 0;         ///< entered the primary (cumulative)
-  double mean_contact_number = 0; ///< within the largest clump
-  Vec3 moments = Vec3::Zero();    ///< principal moments of the clump, ascending [kg m^2]
-  double max_moment_change = 0;   ///< relative, vs the previous orbit
-  bool event = false;             ///< particles lost/gained or moments changed
-  unsigned quiet = 0;             ///< consecutive quiet orbits so far
-  bool shrink = false;            ///< the orbit is shrunk after this orbit
-  double wall = 0;                ///< wall-clock time since the start of the run [s]
-};
-
-struct ProtocolResult {
-  std::vector<OrbitRecord> records;
-  double initial_mass = 0;
-  unsigned initial_particles = 0;
-  double initial_contact_number = 0;
-  double d_first_loss = std::numeric_limits<double>::quiet_NaN(); ///< [m]
-  double t_first_loss = std::numeric_limits<double>::quiet_NaN(); ///< [s]
-  double d_half_mass = std::numeric_limits<double>::quiet_NaN();  ///< [m]
-  double t_half_mass = std::numeric_limits<double>::quiet_NaN();  ///< [s]
-  /// Angle between the x axis (either direction) and the position, at the start of the orbit
-  /// in which they were lost, of the first particles lost (those missing from the largest
-  /// clump at the first check that finds any missing) [deg].
-  std::vector<double> first_loss_angles;
-  /// The same particles' positions (start of that orbit, relative to the body) [m].
-  std::vector<Vec3> first_loss_positions;
-  /// Angle from the x axis of the mass-weighted centre of the first lost particles on each side
-  /// (x > 0: sub-primary, x < 0: anti-primary; NaN if none on that side) [deg].
-  double first_loss_region_angle[2] = {std::numeric_limits<double>::quiet_NaN(),
-                                       std::numeric_limits<double>::quiet_NaN()};
-  std::string stop_reason;
-  double wall = 0; ///< [s]
 };
 
 /// Net acceleration of each particle without contacts (self-gravity + tide + rotation) relative
@@ -100,13 +66,31 @@ public:
   /// Called at the first loss ("first_loss") and at disruption ("disruption").
   std::function<void(const std::string &, const DemSystem &, const Clump &)> on_snapshot;
 
+  /// Called between two orbits when a checkpoint is due (settings.checkpoint_interval) and
+  /// when the run stops at the wall-clock or orbit limit: the system and state() then hold
+  /// everything needed to continue (dem/checkpoint.h).
+  std::function<void()> on_checkpoint;
+
+  /// Run the protocol from the start, or on from a restore()d state, until it stops.
   ProtocolResult run();
 
+  /// Where the protocol stands (between two orbits when on_checkpoint is called).
+  const ProtocolState &state() const { return st_; }
+  /// Continue from `state` at the next run(); the system must hold the particles, contacts and
+  /// fields saved with it (DemSystem::restore()).
+  void restore(ProtocolState state);
+
 private:
+  void start();
   void place_on_orbit(double d, const Clump &clump, bool first);
+  /// Note the first lost particles: members of `before` that are not members of `after`, at
+  /// their positions `x_start` (relative to the body at the start of the orbit).
+  void record_first_loss(const std::vector<Vec3> &x_start, const std::vector<std::uint8_t> &before,
+                         const std::vector<std::uint8_t> &after);
 
   DemSystem &sys_;
   ProtocolSettings s_;
+  ProtocolState st_;
 };
 
 } // namespace roche::dem

@@ -10,6 +10,7 @@
 #include "app/plotting.h"
 #include "base/constants.h"
 #include "base/errors.h"
+#include "dem/checkpoint.h"
 #include "dem/dem_parameters.h"
 #include "dem/orbit_protocol.h"
 #include "dem/orbital_elements.h"
@@ -83,13 +84,20 @@ public:
            "any loss or >1 % change of a moment of inertia) until half the mass is lost or the "
            "end distance. Writes dem-steps.csv (one row per orbit, as it goes), dem-summary.json "
            "(d_first_loss_RM, d_half_mass_RM, ...), debris.csv (a, e of every particle), "
-           "snapshots at the first loss and at disruption, and plots.";
+           "snapshots at the first loss and at disruption, and plots. Every DEM/Checkpoint "
+           "interval (min) of wall time, and when it stops at DEM/Wall-clock limit (h) or "
+           "DEM/Maximum orbits, it writes dem-checkpoint.bin: a killed or stopped run continues "
+           "from there with --resume (same case and parameters but those limits; the results "
+           "are bit for bit those of an uninterrupted run).";
   }
   void declare_parameters(dealii::ParameterHandler &prm) const override {
     declare_case_parameters(prm);
   }
   std::vector<OptionSpec> options() const override {
-    return {{"no-plots", "", "write the data files only, draw no pictures"}};
+    return {{"no-plots", "", "write the data files only, draw no pictures"},
+            {"resume", "",
+             "continue a killed or time-limited run from dem-checkpoint.bin in "
+             "the output folder"}};
   }
 
   int run(const CommandContext &context) const override {
@@ -103,6 +111,10 @@ public:
     const int threads = omp_get_max_threads();
     const double R1 = system.primary.radius;
     const auto &out = context.output_directory;
+    const bool resume = context.has_option("resume");
+    const auto checkpoint_file = out / "dem-checkpoint.bin";
+    if (resume && !std::filesystem::exists(checkpoint_file))
+      throw InputError("--resume: no checkpoint in " + out.string() + " (dem-checkpoint.bin)");
     const std::string unit =
         system.primary.name.empty() ? "R1" : "R_" + system.primary.name.substr(0, 1);
 
@@ -130,26 +142,51 @@ public:
         (system.shape.ellipsoid_semiaxes ? std::string("ellipsoid") : system.shape.surface.source) +
         " volume=" + std::to_string(shape.volume);
     const std::string key = dem::pile_key(pile_settings, shape_name);
+    dem::IntegratorSettings is;
+    is.gravity = dp.gravity;
+    is.gravity_refresh = dp.gravity_refresh;
+    is.collision_radius = dp.collision_radius * shape.bounding_radius();
+    auto ps = dp.protocol_settings(system.primary.GM, R1);
+    const std::string run_key = dem::checkpoint_key(key, ps, is);
+
+    // A resumed run takes everything from the checkpoint (the pile is neither built nor read).
+    dem::Checkpoint checkpoint;
+    if (resume) {
+      checkpoint = dem::read_checkpoint(checkpoint_file);
+      const std::string mismatch = dem::key_mismatch(checkpoint.key, run_key);
+      if (!mismatch.empty())
+        throw InputError("--resume: " + checkpoint_file.string() +
+                         " was written with other inputs (" + mismatch +
+                         "); resume with the same case and parameters, or start afresh without "
+                         "--resume");
+      std::cout << "resuming from " << checkpoint_file.string() << ": " << checkpoint.protocol.orbit
+                << " orbits done, d = " << checkpoint.protocol.distance / R1 << " " << unit << ", "
+                << checkpoint.segments.size() << " earlier segment(s)" << std::endl;
+    } else if (std::filesystem::exists(checkpoint_file)) {
+      std::cout << "note: " << checkpoint_file.string()
+                << " exists; this run starts afresh and replaces it at its first checkpoint "
+                   "(continue the old run with --resume)"
+                << std::endl;
+    }
     std::optional<dem::RubblePile> cached;
-    if (!dp.pile_file.empty())
+    if (!resume && !dp.pile_file.empty())
       cached = dem::read_matching_pile(dp.pile_file, key);
     const bool pile_loaded = cached.has_value();
-    const dem::RubblePile pile =
-        pile_loaded ? std::move(*cached) : dem::build_rubble_pile(shape, pile_settings);
+    const dem::RubblePile pile = resume        ? checkpoint.pile
+                                 : pile_loaded ? std::move(*cached)
+                                               : dem::build_rubble_pile(shape, pile_settings);
     if (pile_loaded)
       std::cout << "rubble pile read from " << dp.pile_file << ": " << pile.particles.size()
                 << " particles" << std::endl;
-    else if (!dp.pile_file.empty())
+    else if (!resume && !dp.pile_file.empty())
       dem::write_pile(dp.pile_file, pile, key);
 
     dem::ContactParameters material = dp.contact;
     material.normal_stiffness = pile.scales.normal_stiffness;
-    dem::IntegratorSettings is;
     is.time_step = pile.scales.time_step;
-    is.gravity = dp.gravity;
-    is.gravity_refresh = dp.gravity_refresh;
-    is.collision_radius = dp.collision_radius * shape.bounding_radius();
-    dem::DemSystem sys(pile.particles, material, is);
+    dem::DemSystem sys(resume ? checkpoint.system.particles : pile.particles, material, is);
+    if (resume)
+      sys.restore(std::move(checkpoint.system));
     {
       // The stored self-gravity field is reused for refresh x dt seconds; the stripping
       // distance shifts outward once that exceeds ~150-300 s (docs/dem.md, Performance).
@@ -161,9 +198,19 @@ public:
                      "consider DEM/Gravity refresh interval (steps) <= "
                   << static_cast<unsigned>(100 / pile.scales.time_step) << std::endl;
     }
-    auto ps = dp.protocol_settings(system.primary.GM, R1);
     ps.max_time_step = pile.scales.time_step;
     dem::OrbitProtocol protocol(sys, ps);
+    if (resume)
+      protocol.restore(std::move(checkpoint.protocol));
+    const unsigned orbits_before = protocol.state().orbit;
+    // Wall time and orbits of each invocation: the earlier ones (up to their last checkpoint)
+    // and this one so far.
+    const std::vector<dem::RunSegment> earlier = checkpoint.segments;
+    const auto segments = [&] {
+      auto all = earlier;
+      all.push_back({seconds_since(t_start), protocol.state().orbit - orbits_before});
+      return all;
+    };
 
     const double d_strip = analytic::strip_distance(system.ellipsoid);
     Json summary = Json::object();
@@ -173,8 +220,9 @@ public:
     summary["shape"] = system.shape.surface.source;
     summary["d_first_loss_RM"] = Json();
     summary["d_half_mass_RM"] = Json();
-    summary["n_particles"] = static_cast<unsigned long>(pile.particles.size());
+    summary["n_particles"] = static_cast<unsigned long>(sys.particles().size());
     summary["wall_s"] = 0.0;
+    summary["resumed"] = resume;
     summary["threads"] = threads;
     summary["d_strip_deeve_RM"] = d_strip / R1;
     Json inputs = Json::object();
@@ -226,26 +274,61 @@ public:
     built["gravity_field_age_s"] = dp.gravity_refresh * pile.scales.time_step;
     summary["rubble_pile"] = built;
     const auto write_summary = [&] {
-      summary["wall_s"] = seconds_since(t_start);
+      // Summed over the invocations (a resumed run: each up to its last checkpoint).
+      double wall = 0;
+      Json list = Json::array();
+      for (const auto &s : segments()) {
+        wall += s.wall;
+        Json j = Json::object();
+        j["wall_s"] = s.wall;
+        j["orbits"] = s.orbits;
+        list.push_back(j);
+      }
+      summary["wall_s"] = wall;
+      summary["segments"] = list;
       write_file_atomically(out / "dem-summary.json", summary.dump());
     };
-    write_summary();
 
+    // One row per orbit. A resumed run rewrites the rows of the checkpoint's records (rows the
+    // killed run wrote after its last checkpoint are dropped: they are computed again).
     std::ofstream steps(out / "dem-steps.csv");
     steps << "orbit,time_s,d_RM,d_km,period_s,steps,bound_mass_kg,lost_mass_kg,lost_fraction,"
              "n_bound,n_removed,mean_contact_number,I1_kg_m2,I2_kg_m2,I3_kg_m2,"
              "max_moment_change,event,quiet_orbits,shrink,wall_s\n";
     steps.precision(10);
-    double M0 = 0;
-    protocol.on_orbit = [&](const dem::OrbitRecord &r) {
-      if (M0 == 0)
-        M0 = r.bound_mass + r.lost_mass;
+    const auto write_row = [&](const dem::OrbitRecord &r) {
+      const double M0 = protocol.state().result.initial_mass;
       steps << r.orbit << "," << r.time << "," << r.distance / R1 << "," << r.distance / 1e3 << ","
             << r.period << "," << r.steps << "," << r.bound_mass << "," << r.lost_mass << ","
             << r.lost_mass / M0 << "," << r.n_bound << "," << r.n_removed << ","
             << r.mean_contact_number << "," << r.moments[0] << "," << r.moments[1] << ","
             << r.moments[2] << "," << r.max_moment_change << "," << int(r.event) << "," << r.quiet
-            << "," << int(r.shrink) << "," << r.wall << std::endl;
+            << "," << int(r.shrink) << "," << r.wall << "\n";
+    };
+    std::vector<std::string> snapshots;
+    if (resume) {
+      const auto &res = protocol.state().result;
+      for (const auto &r : res.records)
+        write_row(r);
+      if (!res.records.empty()) {
+        const auto &r = res.records.back();
+        summary["orbits"] = r.orbit;
+        summary["last_distance_RM"] = r.distance / R1;
+        summary["lost_fraction"] = r.lost_mass / res.initial_mass;
+      }
+      if (std::isfinite(res.d_first_loss)) {
+        summary["d_first_loss_RM"] = res.d_first_loss / R1;
+        if (std::filesystem::exists(out / "dem-snapshot-first_loss.csv"))
+          snapshots.push_back("first_loss");
+      }
+    }
+    steps.flush();
+    write_summary();
+
+    protocol.on_orbit = [&](const dem::OrbitRecord &r) {
+      const double M0 = protocol.state().result.initial_mass;
+      write_row(r);
+      steps.flush();
       std::printf("orbit %4u  d = %.4f %s  t = %8.2f d  bound %6u  lost %.4f  Nc %.3f  dI %.1e%s"
                   "  (%.0f s)\n",
                   r.orbit, r.distance / R1, unit.c_str(), r.time / 86400, r.n_bound,
@@ -257,7 +340,6 @@ public:
       summary["lost_fraction"] = r.lost_mass / M0;
       write_summary();
     };
-    std::vector<std::string> snapshots;
     protocol.on_snapshot = [&](const std::string &tag, const dem::DemSystem &s,
                                const dem::Clump &clump) {
       const std::string file = "dem-snapshot-" + tag + ".csv";
@@ -266,6 +348,19 @@ public:
       if (tag == "first_loss")
         summary["d_first_loss_RM"] = s.frame().distance / R1;
       write_summary();
+    };
+    protocol.on_checkpoint = [&] {
+      dem::Checkpoint c;
+      c.key = run_key;
+      c.pile = pile;
+      c.pile.particles = dem::Particles{}; // the system holds them
+      c.system = sys.state();
+      c.protocol = protocol.state();
+      c.segments = segments();
+      dem::write_checkpoint(checkpoint_file, c);
+      std::printf("checkpoint after orbit %u written (%s)\n", c.protocol.orbit,
+                  checkpoint_file.filename().string().c_str());
+      std::fflush(stdout);
     };
     const auto result = protocol.run();
 
@@ -318,7 +413,7 @@ public:
     write_summary();
 
     std::printf("\nDEM %s: %zu particles, packing %.3f, contact number %.2f\n",
-                system.body.name.c_str(), pile.particles.size(), pile.packing_fraction,
+                system.body.name.c_str(), sys.particles().size(), pile.packing_fraction,
                 pile.mean_contact_number);
     std::printf("  first loss (stripping)   d = %s %s\n",
                 std::isfinite(result.d_first_loss)
@@ -329,8 +424,19 @@ public:
                 std::isfinite(result.d_half_mass) ? std::to_string(result.d_half_mass / R1).c_str()
                                                   : "not reached",
                 unit.c_str());
-    std::printf("  d_strip (DEEVE, paper Eq. 16) = %.4f %s; stop: %s; %.0f s\n", d_strip / R1,
-                unit.c_str(), result.stop_reason.c_str(), seconds_since(t_start));
+    const auto all = segments();
+    double wall = 0;
+    for (const auto &s : all)
+      wall += s.wall;
+    std::printf("  d_strip (DEEVE, paper Eq. 16) = %.4f %s; stop: %s; %.0f s", d_strip / R1,
+                unit.c_str(), result.stop_reason.c_str(), wall);
+    if (all.size() > 1)
+      std::printf(" in %zu segments (this one %.0f s)", all.size(), all.back().wall);
+    std::printf("\n");
+    if (result.stop_reason == "wall-clock limit" ||
+        result.stop_reason == "maximum number of orbits")
+      std::printf("  continue with: roche dem --resume (checkpoint %s)\n",
+                  checkpoint_file.string().c_str());
 
     if (!context.has_option("no-plots")) {
       const std::string title = system.body.name + " around " + system.primary.name;

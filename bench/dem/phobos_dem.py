@@ -13,12 +13,20 @@ machine as it was, other jobs included) and from the thread CPU time of its time
 (dem-summary.json's step_profile: what it costs on an otherwise idle machine with the same
 number of threads, when the threads are not descheduled).
 
+Long runs go in segments: with --hours H each invocation stops after H hours, leaving
+dem-checkpoint.bin in --output, and `--resume` continues from it (bit for bit as one
+uninterrupted run); the wall time reported is summed over the segments.
+
 usage: phobos_dem.py [--roche build/bin/roche] [--output DIR] [--hours H] [--threads N]
-                     [--pile-file FILE] [--passive]
+                     [--pile-file FILE] [--passive] [--resume] [--plots]
   --pile-file: DEM/Pile file (read the pile from FILE if it was built from the same inputs,
                else build it and write it there): repeated partial runs skip the ~4 min build.
   --passive:   OMP_WAIT_POLICY=passive, for a machine busy with other jobs (2 threads spinning
                there are slower than 1 thread; on an idle machine spinning is faster).
+  --resume:    continue the run in --output from its checkpoint (same case and settings but
+               --hours and --threads); without a checkpoint there the run starts afresh, and
+               a run that has reached its end is only reported.
+  --plots:     let roche dem draw its pictures at the end (default: data files only).
 """
 import argparse
 import csv
@@ -67,16 +75,42 @@ def main():
                     help="DEM/Pile file: reuse the rubble pile built by an earlier run")
     ap.add_argument("--passive", action="store_true",
                     help="OMP_WAIT_POLICY=passive: for a machine shared with other jobs")
+    ap.add_argument("--plots", action="store_true",
+                    help="let roche dem draw its pictures when the run ends (mass loss, debris, "
+                    "snapshots; a few seconds after the timed part)")
+    ap.add_argument("--resume", action="store_true",
+                    help="continue from dem-checkpoint.bin in --output if there is one")
     args = ap.parse_args()
 
-    cmd = [args.roche, "dem", args.case, "--output", args.output, "--no-plots"]
+    cmd = [args.roche, "dem", args.case, "--output", args.output]
+    if not args.plots:
+        cmd.append("--no-plots")
+    checkpoint = os.path.join(args.output, "dem-checkpoint.bin")
+    summary_file = os.path.join(args.output, "dem-summary.json")
+    finished = False
+    if args.resume:
+        # A run that reached a final stop is reported, not resumed again from its last
+        # checkpoint (which would recompute its last orbits).
+        if os.path.exists(summary_file):
+            with open(summary_file) as f:
+                previous = json.load(f)
+            finished = previous.get("complete") and previous.get("stop_reason") not in (
+                "wall-clock limit", "maximum number of orbits")
+        if finished:
+            print("the run in %s is complete (stop: %s): reporting it" %
+                  (args.output, previous.get("stop_reason")))
+        elif os.path.exists(checkpoint):
+            cmd.append("--resume")
+        else:
+            print("no checkpoint in %s: starting afresh" % args.output)
     if args.hours > 0:
         cmd += ["--set", "DEM/Wall-clock limit (h)=%g" % args.hours]
     if args.threads > 0:
         cmd += ["--set", "DEM/Threads=%d" % args.threads]
     if args.pile_file:
         cmd += ["--set", "DEM/Pile file=%s" % os.path.abspath(args.pile_file)]
-    print(" ".join(cmd), flush=True)
+    if not finished:
+        print(" ".join(cmd), flush=True)
     t0 = time.time()
     load0 = os.getloadavg()[0]
     # --passive: threads that wait at the end of a parallel loop sleep instead of spinning. On
@@ -89,14 +123,14 @@ def main():
         env.setdefault("OMP_WAIT_POLICY", "passive")
     print("OMP_WAIT_POLICY=%s, load average %.1f" % (env.get("OMP_WAIT_POLICY", "(default)"),
                                                       os.getloadavg()[0]), flush=True)
-    rc = subprocess.call(cmd, env=env)
+    rc = 0 if finished else subprocess.call(cmd, env=env)
     wall = time.time() - t0
     load1 = os.getloadavg()[0]
     if rc != 0:
         print("roche dem failed with exit code %d" % rc)
         return rc
 
-    with open(os.path.join(args.output, "dem-summary.json")) as f:
+    with open(summary_file) as f:
         summary = json.load(f)
     with open(os.path.join(args.output, "dem-steps.csv")) as f:
         rows = list(csv.DictReader(f))
@@ -106,8 +140,19 @@ def main():
           (summary["n_particles"], summary["threads"]))
     print("  d_first_loss_RM = %s" % summary["d_first_loss_RM"])
     print("  d_half_mass_RM  = %s" % summary["d_half_mass_RM"])
-    print("  wall time       = %.0f s (rubble-pile build %.0f s), stop: %s" %
-          (wall, build_s, summary.get("stop_reason")))
+    # roche's own account, summed over the invocations (each up to its last checkpoint).
+    segments = summary.get("segments") or [{"wall_s": summary["wall_s"], "orbits": len(rows)}]
+    print("  wall time       = %.0f s in %d segment(s) (rubble-pile build %.0f s; this call %.0f s "
+          "with start-up), stop: %s" % (summary["wall_s"], len(segments), build_s, wall,
+                                         summary.get("stop_reason")))
+    if len(segments) > 1:
+        print("  segments: " + ", ".join("%.0f s / %d orbits" % (g["wall_s"], g["orbits"])
+                                         for g in segments))
+    partial = summary.get("stop_reason") in ("wall-clock limit", "maximum number of orbits")
+    if partial:
+        print("  continue with the same command and --resume (checkpoint %s)" % checkpoint)
+    else:
+        print("  the protocol ran to its end: these are measured figures, no estimate needed")
     if rows:
         sim_t = float(rows[-1]["time_s"])
         run_wall = float(rows[-1]["wall_s"])
@@ -119,6 +164,8 @@ def main():
                                             inputs["orbits_to_hold"])
         print("  measured: %d orbits, %.2f simulated days in %.0f s -> %.3f s wall per simulated "
               "second" % (len(rows), sim_t / 86400, run_wall, per_sim_s))
+        if not partial:
+            return 0
         print("  estimate for the full protocol to %.2f R_M (%d orbits incl. %d holds of %d): "
               "%.1f h + build (from wall time; load average %.1f at the start, %.1f at the end)"
               % (args.disruption, need_orbits, args.events, inputs["orbits_to_hold"],
