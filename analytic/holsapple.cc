@@ -60,11 +60,17 @@ DisruptionDistance disruption_distance(const SatelliteSystem &s, const DruckerPr
     return drucker_prager_excess(volume_averaged_stress(s, A, d), cone, cohesion);
   };
   DisruptionDistance result;
+  result.search_min = d_min;
+  result.search_max = d_max;
   if (excess(d_max) > 0) {
     result.outcome = DisruptionDistance::Outcome::fails_whole_range;
     return result;
   }
-  const auto root = outermost_root(excess, d_min, d_max);
+  // The excess is convex in x = d^-3 (see holsapple.h): with excess(d_max) < 0 there is at most
+  // one sign change in [d_min, d_max], so a coarse scan (kept as a guard) and bisection are exact.
+  RootSearchOptions options;
+  options.scan_points = 8;
+  const auto root = outermost_root(excess, d_min, d_max, options);
   if (root) {
     result.outcome = DisruptionDistance::Outcome::fails_at_distance;
     result.distance = *root;

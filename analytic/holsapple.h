@@ -39,12 +39,17 @@ struct DisruptionDistance {
     fails_whole_range     ///< violated already at d_max (not self-supporting)
   };
   Outcome outcome = Outcome::survives_whole_range;
-  std::optional<double> distance; ///< [m], set only for fails_at_distance
+  std::optional<double> distance;        ///< [m], set only for fails_at_distance
+  double search_min = 0, search_max = 0; ///< the range [d_min, d_max] searched [m]
+  /// One sentence: where the criterion is first violated, or why there is no root in range.
   std::string explanation() const;
 };
 
 /// d_disrupt: the largest d in [d_min, d_max] at which the volume-averaged criterion is
-/// violated, found by a geometric scan from d_max (160 points) and bisection (relative 1e-12).
+/// violated, found by a geometric scan from d_max (8 points) and bisection (relative 1e-12).
+/// All stresses are affine in x = d^-3 and sqrt(J2) is the norm of an affine function of x, so
+/// the excess sqrt(J2) + s I1 - k is convex in x: once violated (moving inward), the criterion
+/// stays violated, the sign change is unique and the scan cannot step over a pair of roots.
 DisruptionDistance disruption_distance(const SatelliteSystem &system, const DruckerPragerCone &cone,
                                        double cohesion, double d_min, double d_max);
 

@@ -19,7 +19,7 @@ double strip_distance(const SatelliteSystem &system);
 
 /// The same limit without the Taylor expansion: the outermost root in d of
 ///   -G M2/a^2 - 3G/(2a^4) (B + C - 2A) + G M1/(d-a)^2 - G M1/d^2 + G (M1+M2) a / d^3 = 0
-/// (paper Eq. 13, MacCullagh gravity, exact point-mass tide, synchronous rotation), with the
+/// (paper Eq. 12, MacCullagh gravity, exact point-mass tide, synchronous rotation), with the
 /// ellipsoid's moments A = M2 (b^2+c^2)/5, B = M2 (a^2+c^2)/5, C = M2 (a^2+b^2)/5.
 double strip_distance_full(const SatelliteSystem &system);
 

@@ -4,8 +4,10 @@
 #include "analytic/roche_limits.h"
 #include "analytic/shape_integrals.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace roche::app {
 
@@ -36,7 +38,14 @@ Json analytic_limits(const CaseSystem &system, const solver::OrbitParameters &or
   const auto disrupt =
       analytic::disruption_distance(s, search_cone, strength, R + s.a, disrupt_search_max_RM * R);
   j["d_disrupt_RM"] = disrupt.distance ? Json(*disrupt.distance / R) : Json();
-  j["d_disrupt_status"] = disrupt.explanation();
+  std::string status = disrupt.explanation();
+  if (!disrupt.distance) {
+    char range[96];
+    std::snprintf(range, sizeof range, " (searched d = %.4g to %.4g R1)", disrupt.search_min / R,
+                  disrupt.search_max / R);
+    status += range;
+  }
+  j["d_disrupt_status"] = status;
   j["deeve_km"] = std::array<double, 3>{s.a / 1e3, s.b / 1e3, s.c / 1e3};
   j["deeve_source"] = system.deeve_source;
   j["A"] = A;
@@ -107,20 +116,31 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
                       {"rigid limit with rotation (3 rho1/rho2)^(1/3) R1", "d_rrl_rotating_RM"},
                       {"fluid Roche limit 2.455 (rho1/rho2)^(1/3) R1", "d_frl_RM"},
                       {"d_strip, second-order rigid limit (paper Eq. 16)", "d_strip_RM"},
-                      {"d_strip, full balance before expansion (Eq. 13)", "d_strip_full_RM"},
+                      {"d_strip, full balance before expansion (paper Eq. 12)", "d_strip_full_RM"},
                       {"d_disrupt, Holsapple volume-averaged DP", "d_disrupt_RM"}};
-  out << "  " << std::string(52, ' ') << "   d [R1]     d [km]\n";
+  std::size_t width = 0;
+  for (const auto &row : rows)
+    width = std::max(width, std::string(row.label).size());
+  out << "  " << std::string(width, ' ') << "   d [R1]     d [km]\n";
   for (const auto &row : rows) {
     const Json *value = limits.find(row.key);
-    out << "  " << row.label << std::string(52 - std::string(row.label).size(), ' ');
+    out << "  " << row.label << std::string(width - std::string(row.label).size(), ' ');
     if (!value || value->is_null())
       out << "   none\n";
     else
       out << fmt("%9.4f", value->as_number()) << fmt("%11.0f", value->as_number() * R) << "\n";
   }
   const Json *d_disrupt = limits.find("d_disrupt_RM");
-  if (d_disrupt && d_disrupt->is_null())
-    out << "  (d_disrupt: " << limits.find("d_disrupt_status")->dump(0) << ")\n";
+  const Json *status = limits.find("d_disrupt_status");
+  if (d_disrupt && d_disrupt->is_null() && status) {
+    // The status is a JSON string: print it without the quotes and the trailing newline.
+    std::string text = status->dump(0);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '"'))
+      text.pop_back();
+    if (!text.empty() && text.front() == '"')
+      text.erase(text.begin());
+    out << "  d_disrupt: " << text << "\n";
+  }
 }
 
 } // namespace roche::app

@@ -61,8 +61,7 @@ int print_parameters(const Command &command, const std::string &format) {
   dealii::ParameterHandler prm;
   command.declare_parameters(prm);
   if (format == "prm")
-    prm.print_parameters(std::cout, dealii::ParameterHandler::PRM |
-                                        dealii::ParameterHandler::KeepDeclarationOrder);
+    roche::app::print_parameter_listing(prm, std::cout);
   else if (format == "json")
     prm.print_parameters(std::cout, dealii::ParameterHandler::JSON |
                                         dealii::ParameterHandler::KeepDeclarationOrder);
@@ -137,7 +136,14 @@ int run_command(const Command &command, const std::vector<std::string> &args) {
   context.output_directory = output.empty() ? std::filesystem::path("results") / context.case_name
                                             : std::filesystem::path(output);
   std::filesystem::create_directories(context.output_directory);
-  return command.run(context);
+  try {
+    return command.run(context);
+  } catch (const roche::InputError &error) {
+    // A value the patterns accepted but the command rejects ("Body/Density (kg m-3) must be
+    // > 0"): say where it came from, the file and line or the --set.
+    throw roche::InputError(roche::app::locate_parameter_error(prm, context.parameter_file,
+                                                               context.overrides, error.what()));
+  }
 }
 
 } // namespace

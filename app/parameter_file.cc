@@ -3,8 +3,15 @@
 #include "base/errors.h"
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <algorithm>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <sstream>
 
@@ -61,6 +68,19 @@ void read_parameter_file(dealii::ParameterHandler &prm, const std::filesystem::p
       if (const int n = find_line(file, m[1].str()))
         message = file.string() + ":" + std::to_string(n) + ": " + message;
     }
+    // A malformed `set` line: quote it, so the message names the parameter it meant to set.
+    if (message.find("Invalid format") != std::string::npos &&
+        std::regex_search(message, m, std::regex("Line <([0-9]+)>"))) {
+      std::ifstream in(file);
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n)
+        if (n == std::stoi(m[1].str())) {
+          const auto b = line.find_first_not_of(" \t");
+          message += " The line: '" + (b == std::string::npos ? line : line.substr(b)) +
+                     "' (expected: set <parameter> = <value>)";
+          break;
+        }
+    }
     throw InputError(message);
   }
   for (const auto &assignment : overrides)
@@ -106,6 +126,159 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
   }
   for (; entered > 0; --entered)
     prm.leave_subsection();
+}
+
+namespace {
+
+using boost::property_tree::ptree;
+
+/// The declared parameters as deal.II writes them in JSON (name -> value, default_value,
+/// documentation, pattern_description), in declaration order.
+ptree parameter_tree(const dealii::ParameterHandler &prm) {
+  std::stringstream json;
+  prm.print_parameters(json, dealii::ParameterHandler::JSON |
+                                 dealii::ParameterHandler::KeepDeclarationOrder);
+  ptree tree;
+  boost::property_tree::read_json(json, tree);
+  return tree;
+}
+
+bool is_entry(const ptree &node) {
+  return node.get_child_optional("default_value") && node.get_child_optional("pattern_description");
+}
+
+/// The allowed values of a pattern in words ("A floating point number v such that 0 <= v"),
+/// without the machine limits deal.II prints for open ranges.
+std::string allowed_values(const std::string &pattern_description) {
+  std::string text = pattern_description;
+  try {
+    if (const auto pattern = dealii::Patterns::pattern_factory(pattern_description))
+      text = pattern->description(dealii::Patterns::PatternBase::Text);
+  } catch (...) {
+    // Not a built-in pattern: keep deal.II's machine description.
+  }
+  const std::pair<std::string, std::string> replacements[] = {
+      {"such that -MAX_DOUBLE <= v <= MAX_DOUBLE", "(any value)"},
+      {"such that -2147483648 <= v <= 2147483647", "(any value)"},
+      {" <= MAX_DOUBLE", ""},
+      {"-MAX_DOUBLE <= ", ""},
+      {" <= 2147483647", ""},
+      {"-2147483648 <= ", ""},
+      {"MAX_DOUBLE", "inf"}};
+  for (const auto &[from, to] : replacements)
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  return text;
+}
+
+void print_comment(const std::string &text, const std::string &indent, std::ostream &out) {
+  for (const auto &line : dealii::Utilities::break_text_into_lines(text, 96 - indent.size()))
+    out << indent << "# " << line << "\n";
+}
+
+void print_section(const ptree &section, const std::string &indent, std::ostream &out) {
+  std::size_t width = 0;
+  for (const auto &[name, node] : section)
+    if (is_entry(node))
+      width = std::max(width, name.size());
+  bool first = true;
+  for (const auto &[name, node] : section) {
+    if (!first)
+      out << "\n";
+    first = false;
+    if (is_entry(node)) {
+      const std::string doc = node.get<std::string>("documentation", "");
+      if (!doc.empty())
+        print_comment(doc, indent, out);
+      print_comment("Allowed: " + allowed_values(node.get<std::string>("pattern_description")),
+                    indent, out);
+      out << indent << "set " << name << std::string(width - name.size(), ' ') << " = "
+          << node.get<std::string>("default_value") << "\n";
+    } else {
+      out << indent << "subsection " << name << "\n";
+      print_section(node, indent + "  ", out);
+      out << indent << "end\n";
+    }
+  }
+}
+
+/// Every declared full name "Section/Subsection/Parameter".
+void collect_names(const ptree &section, const std::string &prefix,
+                   std::vector<std::string> &names) {
+  for (const auto &[name, node] : section) {
+    if (is_entry(node))
+      names.push_back(prefix + name);
+    else
+      collect_names(node, prefix + name + "/", names);
+  }
+}
+
+std::string trim(const std::string &s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+/// Line of the `set` statement of full name `name` ("A/B/P") in `file`, 0 if none.
+int find_set_line(const std::filesystem::path &file, const std::string &name) {
+  std::ifstream in(file);
+  std::vector<std::string> path;
+  int found = 0;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    line = trim(line.substr(0, line.find('#')));
+    if (line.rfind("subsection ", 0) == 0) {
+      path.push_back(trim(line.substr(11)));
+    } else if (line == "end") {
+      if (!path.empty())
+        path.pop_back();
+    } else if (line.rfind("set ", 0) == 0 && line.find('=') != std::string::npos) {
+      std::string full;
+      for (const auto &p : path)
+        full += p + "/";
+      full += trim(line.substr(4, line.find('=') - 4));
+      if (full == name)
+        found = n; // the last `set` wins, as in deal.II
+    }
+  }
+  return found;
+}
+
+} // namespace
+
+void print_parameter_listing(const dealii::ParameterHandler &prm, std::ostream &out) {
+  out << "# Every parameter: its documentation (units in the name and the text), its allowed\n"
+         "# values and its default (the `set` line). This listing is a valid parameter file.\n\n";
+  print_section(parameter_tree(prm), "", out);
+}
+
+std::string locate_parameter_error(const dealii::ParameterHandler &prm,
+                                   const std::filesystem::path &file,
+                                   const std::vector<std::string> &overrides,
+                                   const std::string &message) {
+  std::vector<std::string> names;
+  collect_names(parameter_tree(prm), "", names);
+  std::string best;
+  for (const auto &name : names)
+    if (message.rfind(name, 0) == 0 && name.size() > best.size())
+      best = name;
+  if (best.empty())
+    return message;
+  // The last --set of this parameter decides its value.
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    const auto equals = it->find('=');
+    if (equals == std::string::npos)
+      continue;
+    std::string path;
+    std::stringstream ss(it->substr(0, equals));
+    for (std::string part; std::getline(ss, part, '/');)
+      path += (path.empty() ? "" : "/") + trim(part);
+    if (path == best)
+      return "--set '" + *it + "': " + message;
+  }
+  if (const int line = find_set_line(file, best))
+    return file.string() + ":" + std::to_string(line) + ": " + message;
+  return file.string() + ": " + message + " (the default value)";
 }
 
 } // namespace roche::app

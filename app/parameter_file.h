@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,19 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
 
 /// The message of a deal.II exception on one line (no stack trace, no banner).
 std::string one_line_message(const std::exception &error);
+
+/// Every declared parameter as a valid .prm listing, in declaration order: its documentation
+/// (with the unit), its allowed values (the deal.II pattern in words) and `set name = default`.
+/// This is `roche print-parameters <command>`.
+void print_parameter_listing(const dealii::ParameterHandler &prm, std::ostream &out);
+
+/// If `message` (of an InputError thrown after parsing) starts with the full name of a declared
+/// parameter, "Section/Parameter ...", prefix it with where that value came from: the --set
+/// override that gave it, else "file:line" of its `set` line in `file`. Otherwise, return it
+/// unchanged.
+std::string locate_parameter_error(const dealii::ParameterHandler &prm,
+                                   const std::filesystem::path &file,
+                                   const std::vector<std::string> &overrides,
+                                   const std::string &message);
 
 } // namespace roche::app

@@ -1,5 +1,6 @@
 // roche analytic-map <case.prm>: the maps of the paper's Figs. 1 and 2 over a/b and b/c.
 #include "analytic/analytic_map.h"
+#include "analytic/roche_limits.h"
 #include "app/case_parameters.h"
 #include "app/case_system.h"
 #include "app/command.h"
@@ -76,6 +77,11 @@ public:
     std::cout << "analytic map: " << n << " x " << n << " shapes in " << seconds << " s\n"
               << "  body point: a/b = " << e.a / e.b << ", b/c = " << e.b / e.c << "\n"
               << "wrote " << csv_file.string() << "\n";
+    // The body's own values, for the legend of its marker.
+    const double body_strip = analytic::strip_distance(e) / R;
+    const auto body_disrupt = analytic::disruption_distance(e, cone, 0.0, R + e.a, 100.0 * R);
+    const std::string body_difference =
+        body_disrupt.distance ? std::to_string(body_strip - *body_disrupt.distance / R) : "nan";
     if (output.plots) {
       std::ostringstream title;
       title << system.body.name << " (" << e.a / 1e3 << ", " << e.b / 1e3 << ", " << e.c / 1e3
@@ -84,7 +90,8 @@ public:
                       {csv_file.string(), context.output_directory.string(),
                        std::to_string(e.a / e.b), std::to_string(e.b / e.c), title.str(),
                        system.primary.name, std::to_string(system.body.density),
-                       std::to_string(system.material.friction_angle * 180 / M_PI)});
+                       std::to_string(system.material.friction_angle * 180 / M_PI),
+                       std::to_string(body_strip), body_difference});
       std::cout << "wrote " << (context.output_directory / "analytic-map-strip.png").string()
                 << "\nwrote "
                 << (context.output_directory / "analytic-map-strip-minus-disrupt.png").string()

@@ -82,3 +82,37 @@ TEST(RocheLimits, ValidationNamesTheProblem) {
   s.density = -1;
   EXPECT_THROW(s.validate(), roche::InputError);
 }
+
+TEST(RocheLimits, PhobosDeeveAgainstIndependentHighPrecisionValues) {
+  // Mars (GM 4.282837e13, R 3389.5 km) and the Phobos DEEVE (12.95, 11.30, 9.16 km, 1861 kg/m^3),
+  // G = 6.67430e-11, solved once with mpmath 1.3 at 30 digits: Eq. 16 in closed form and
+  // findroot of the full balance, paper Eq. 12 (exact tide, M1 + M2, MacCullagh with A, B, C of the
+  // ellipsoid) from the closed-form start. Distances in R_M.
+  const auto s = phobos_deeve();
+  const double R = s.primary_radius;
+  EXPECT_NEAR(rigid_roche_limit(s) / R, 1.61697997019875, 1e-12);
+  EXPECT_NEAR(rigid_roche_limit_rotating(s) / R, 1.85098000180997, 1e-12);
+  EXPECT_NEAR(fluid_roche_limit(s) / R, 3.15074172875289, 1e-12);
+  EXPECT_NEAR(strip_distance(s) / R, 2.03373687584624, 1e-12);
+  EXPECT_NEAR(strip_distance_full(s) / R, 2.03501201618835, 1e-10);
+}
+
+TEST(RocheLimits, FullBalanceOfASphereIsTheExactClassicEquation) {
+  // For a sphere B + C - 2A = 0 and Eq. 12 is the paper's Eq. 1 plus rotation:
+  // M2/R2^2 = M1/(d-R2)^2 - M1/d^2 + (M1+M2) R2/d^3. Check the root against an independent
+  // Newton iteration on that equation, written out here in the variable y = d/R2.
+  SatelliteSystem s = sphere(11e3);
+  const double q = s.satellite_mass() / s.primary_mass(); // M2/M1
+  auto f = [&](double y) {
+    return -q + 1 / ((y - 1) * (y - 1)) - 1 / (y * y) + (1 + q) / (y * y * y);
+  };
+  auto df = [&](double y) {
+    return -2 / std::pow(y - 1, 3) + 2 / (y * y * y) - 3 * (1 + q) / std::pow(y, 4);
+  };
+  double y = strip_distance(s) / s.a; // start from the closed form
+  for (int i = 0; i < 50; ++i)
+    y -= f(y) / df(y);
+  EXPECT_NEAR(strip_distance_full(s) / s.a, y, 1e-10 * y);
+  // The closed form drops the O(R2/d) terms: within a few R2/d of the exact root.
+  EXPECT_NEAR(strip_distance(s) / s.a / y, 1.0, 3.0 / y);
+}
