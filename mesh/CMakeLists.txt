@@ -12,6 +12,7 @@ add_library(roche_mesh STATIC
   vertex_facet_reader.cc
   shape_reader.cc
   surface_validation.cc
+  surface_self_intersection.cc
   mass_properties.cc
   analytic_shapes.cc
   body_shape.cc
@@ -26,5 +27,5 @@ add_library(roche_mesh STATIC
   mesh_cache.cc
   dealii_triangulation.cc)
 target_link_libraries(roche_mesh PUBLIC roche_base Eigen3::Eigen PRIVATE ZLIB::ZLIB roche_gmsh OpenMP::OpenMP_CXX)
-target_compile_options(roche_mesh PRIVATE -Wall -Wextra -Wno-missing-braces)
+target_compile_options(roche_mesh PRIVATE -Wall -Wextra)
 roche_use_dealii(roche_mesh)

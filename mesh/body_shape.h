@@ -45,6 +45,16 @@ BodyShape load_body_shape(const ShapeParameters &parameters, std::vector<std::st
 /// Move a validated surface (any frame, metres) into its body frame: origin at the centre of
 /// mass and, if `principal_axes`, x/y/z along the axes of least/middle/greatest moment.
 BodyShape body_shape_from_surface(TriangleSurface surface, bool principal_axes = true);
+/// Same, with the body axes given by the case: the rows of `rotation` are the body's x, y and z
+/// axes in the input coordinates (a proper rotation, e.g. from explicit_body_axes()).
+BodyShape body_shape_from_surface(TriangleSurface surface, const Eigen::Matrix3d &rotation);
+
+/// The rotation whose rows are x/|x|, z x x, z/|z|, for body x and z axes given in the input
+/// coordinates. Throws InputError naming Body/Body x axis or Body/Body z axis when one is zero or
+/// non-finite, or when they are not perpendicular (|cos| > 1e-3, 0.06 deg); a smaller deviation
+/// is removed by turning z in the x-z plane.
+Eigen::Matrix3d explicit_body_axes(const std::array<double, 3> &x_axis,
+                                   const std::array<double, 3> &z_axis);
 
 /// An analytic ellipsoid (semiaxes a >= b >= c along x, y, z [m]) with exact mass properties and
 /// a triangulated surface of 20 * 4^subdivisions facets.

@@ -1,6 +1,7 @@
 #include "mesh/shape_parameters.h"
 
 #include "base/errors.h"
+#include "mesh/body_shape.h"
 
 #include <cmath>
 #include <sstream>
@@ -25,11 +26,19 @@ void ShapeParameters::declare_parameters(dealii::ParameterHandler &prm) {
                     "(along-track) and z (spin axis) [km]. Default: Phobos' DEEVE (Ernst et al. "
                     "2023).");
   prm.declare_entry("Radius (km)", "11.0", Double(0), "Radius of the sphere [km].");
-  prm.declare_entry("Orientation", "principal axes", Selection("principal axes|as given"),
+  prm.declare_entry("Orientation", "principal axes", Selection("principal axes|as given|explicit"),
                     "'principal axes': rotate the shape so that x is the axis of least moment "
                     "of inertia (toward the primary) and z that of greatest (spin axis), origin "
                     "at the centre of mass; 'as given': keep the file's axes, only move the "
-                    "origin to the centre of mass.");
+                    "origin to the centre of mass; 'explicit': body x and z along 'Body x axis' "
+                    "and 'Body z axis', origin at the centre of mass. Shape files only.");
+  prm.declare_entry("Body x axis", "1, 0, 0", List(Double(), 3, 3),
+                    "With Orientation = explicit: direction of body x (toward the primary) in "
+                    "the shape file's coordinates (any length).");
+  prm.declare_entry("Body z axis", "0, 0, 1", List(Double(), 3, 3),
+                    "With Orientation = explicit: direction of body z (spin axis) in the shape "
+                    "file's coordinates (any length, perpendicular to 'Body x axis'); body y = z "
+                    "x x.");
   prm.declare_entry("Analytic surface subdivisions", "5", Integer(1, 9),
                     "Refinements of the icosahedron used to triangulate an ellipsoid or sphere "
                     "(20 * 4^n facets) where a surface is needed (gravity checks, pictures).");
@@ -47,9 +56,26 @@ void ShapeParameters::parse_parameters(dealii::ParameterHandler &prm,
   file_unit = prm.get("Shape units") == "km" ? 1e3 : 1.0;
   const std::string list = prm.get("Semiaxes (km)");
   radius = prm.get_double("Radius (km)") * 1e3;
-  principal_axes = prm.get("Orientation") == "principal axes";
+  const std::string orientation_name = prm.get("Orientation");
+  orientation = orientation_name == "principal axes" ? Orientation::principal_axes
+                : orientation_name == "as given"     ? Orientation::as_given
+                                                     : Orientation::explicit_axes;
+  const std::string x_list = prm.get("Body x axis"), z_list = prm.get("Body z axis");
   analytic_surface_subdivisions = prm.get_integer("Analytic surface subdivisions");
   prm.leave_subsection();
+
+  auto vector_of = [](const std::string &text) {
+    std::array<double, 3> v{};
+    std::istringstream in(text);
+    std::string item;
+    for (unsigned i = 0; i < 3 && std::getline(in, item, ','); ++i)
+      v[i] = std::stod(item);
+    return v;
+  };
+  body_x_axis = vector_of(x_list);
+  body_z_axis = vector_of(z_list);
+  if (kind == Kind::file && orientation == Orientation::explicit_axes)
+    explicit_body_axes(body_x_axis, body_z_axis); // throws InputError naming the parameter
 
   std::istringstream in(list);
   std::string item;

@@ -1,6 +1,7 @@
 #include "mesh/surface_validation.h"
 
 #include "base/errors.h"
+#include "mesh/surface_self_intersection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,6 +75,40 @@ std::vector<std::size_t> merge_duplicates(const std::vector<Vec3> &vertices, dou
       grid[key(ci, cj, ck)].push_back(v);
   }
   return representative;
+}
+
+/// "<file>: self-intersecting surface: face 12 (line 21) crosses face 40 (line 49) near
+/// (x, y, z) km (and 3 more intersecting face pairs)", naming the first pair.
+template <typename VertexName>
+std::string self_intersection_message(const RawSurface &raw,
+                                      const std::vector<SelfIntersection> &crossings,
+                                      double metres_per_unit, const VertexName &vertex_name) {
+  const SelfIntersection &c = crossings.front();
+  std::ostringstream m;
+  m.precision(6);
+  m << raw.source << ": self-intersecting surface: " << raw.face_location(c.face_a);
+  switch (c.kind) {
+  case SelfIntersection::Kind::crossing:
+    m << " crosses " << raw.face_location(c.face_b);
+    break;
+  case SelfIntersection::Kind::at_shared_vertex:
+    m << " crosses " << raw.face_location(c.face_b) << " (they share vertex "
+      << vertex_name(c.shared[0]) << ")";
+    break;
+  case SelfIntersection::Kind::fold:
+    m << " folds onto " << raw.face_location(c.face_b) << " across edge ("
+      << vertex_name(c.shared[0]) << ", " << vertex_name(c.shared[1]) << ")";
+    break;
+  }
+  if (c.face_a < raw.triangle_face.size() && c.face_b < raw.triangle_face.size() &&
+      raw.triangle_face[c.face_a] == raw.triangle_face[c.face_b])
+    m << " (two triangles of one non-convex or non-planar polygon)";
+  const std::string unit = metres_per_unit == 1e3 ? " km" : metres_per_unit == 1 ? " m" : "";
+  m << " near (" << c.point[0] << ", " << c.point[1] << ", " << c.point[2] << ")" << unit;
+  if (crossings.size() > 1)
+    m << " (and " << crossings.size() - 1 << " more intersecting face pair"
+      << (crossings.size() > 2 ? "s" : "") << ")";
+  return m.str();
 }
 
 } // namespace
@@ -272,6 +307,14 @@ TriangleSurface validate_surface(const RawSurface &raw, double metres_per_unit,
                        : std::array<unsigned, 3>{unsigned(t[0]), unsigned(t[2]), unsigned(t[1])};
   }
   report.orientation_flipped = six_volume < 0;
+
+  // 8. No self-intersections (the surface is closed, manifold and oriented by now).
+  {
+    const auto crossings =
+        find_self_intersections(surface, options.self_intersection_tolerance_relative * diagonal);
+    if (!crossings.empty())
+      throw InputError(self_intersection_message(raw, crossings, metres_per_unit, vname));
+  }
   for (auto &p : surface.vertices)
     p *= metres_per_unit;
 

@@ -15,6 +15,10 @@ struct ValidationOptions {
   double merge_tolerance_relative = 1e-9;
   /// Faces with area below this fraction of the squared bounding-box diagonal are degenerate.
   double degenerate_area_relative = 1e-14;
+  /// Faces that share no vertex and come closer than this fraction of the bounding-box diagonal
+  /// intersect; so do faces sharing a vertex that meet this far from it, and faces sharing an
+  /// edge whose apexes lie this close to each other's plane on the same side (folded).
+  double self_intersection_tolerance_relative = 1e-9;
 };
 
 /// What validate_surface() found and repaired.
@@ -34,7 +38,10 @@ struct ValidationReport {
 /// Check a raw surface and return it as a closed outward-oriented triangulation in metres
 /// (`metres_per_unit` scales file units). Rejects (InputError): degenerate faces, open surfaces
 /// (an edge not shared by exactly two faces), non-manifold edges and vertices, inconsistent
-/// orientation, several disconnected parts, zero enclosed volume. Repairs and reports:
+/// orientation, several disconnected parts, zero enclosed volume, self-intersections (faces
+/// crossing or touching other than along their shared vertices and edges, checked once the
+/// surface is known to be closed, manifold and consistently oriented; the first pair is named).
+/// Repairs and reports:
 /// duplicate vertices (merged), unused vertices (dropped), a globally inward orientation
 /// (flipped).
 TriangleSurface validate_surface(const RawSurface &raw, double metres_per_unit,

@@ -27,8 +27,24 @@ std::array<double, 3> km(const std::array<double, 3> &metres) {
   return {metres[0] / 1e3, metres[1] / 1e3, metres[2] / 1e3};
 }
 
+/// How the shape file's axes became the body axes (for the report).
+std::string orientation_text(const mesh::ShapeParameters &p) {
+  if (p.kind != mesh::ShapeParameters::Kind::file)
+    return "analytic shape: semiaxes along x, y, z";
+  switch (p.orientation) {
+  case mesh::ShapeParameters::Orientation::principal_axes:
+    return "principal axes: x least moment (toward the primary), z greatest (spin axis)";
+  case mesh::ShapeParameters::Orientation::as_given:
+    return "as given: the file's axes";
+  case mesh::ShapeParameters::Orientation::explicit_axes:
+    break;
+  }
+  return "explicit: Body/Body x axis and Body/Body z axis";
+}
+
 Json report_json(const mesh::BodyShape &shape, const mesh::TetMesh &mesh,
-                 const std::vector<std::string> &input_notes, const std::string &cache_key) {
+                 const std::vector<std::string> &input_notes, const std::string &cache_key,
+                 const std::string &orientation) {
   const mesh::MeshReport &r = mesh.report;
   Json j = Json::object();
   j["shape_source"] = shape.surface.source;
@@ -71,8 +87,8 @@ Json report_json(const mesh::BodyShape &shape, const mesh::TetMesh &mesh,
   frame["rotation"] = rotation;
   frame["translation_km"] = std::array<double, 3>{
       shape.translation[0] / 1e3, shape.translation[1] / 1e3, shape.translation[2] / 1e3};
-  frame["convention"] = "p_body = rotation (p_file - translation); x least moment (toward the "
-                        "primary), z greatest (spin axis)";
+  frame["convention"] = "p_body = rotation (p_file - translation), origin at the centre of mass";
+  frame["orientation"] = orientation;
   j["body_frame"] = frame;
   Json notes = Json::array();
   for (const auto &n : input_notes)
@@ -161,9 +177,11 @@ public:
       std::cout << "note: " << n << "\n";
 
     mesh::write_msh(tet, dir / "mesh.msh");
-    write_file_atomically(
-        dir / "mesh-report.json",
-        report_json(shape, tet, input_notes, mesh::mesh_cache_key(shape, mesh_parameters)).dump());
+    write_file_atomically(dir / "mesh-report.json",
+                          report_json(shape, tet, input_notes,
+                                      mesh::mesh_cache_key(shape, mesh_parameters),
+                                      orientation_text(shape_parameters))
+                              .dump());
     const auto vertices_csv = dir / "mesh-surface-vertices.csv";
     const auto triangles_csv = dir / "mesh-surface-triangles.csv";
     write_surface_csv(tet, vertices_csv, triangles_csv);

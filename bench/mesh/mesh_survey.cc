@@ -1,11 +1,18 @@
-// bench_mesh_survey [phobos | survey | <shape files...>]
-//   phobos: read time and straight/quadratic meshes of Phobos at 4, 2 and 1 km.
+// bench_mesh_survey [phobos | load | survey | <shape files...>]
+//   load [survey | <files...>]: only the read / validation / self-intersection search times of
+//           Phobos (or of every stellarium model, or of the given files).
+//   phobos: read, validation and self-intersection check times, and straight/quadratic meshes of
+//           Phobos at 4, 3, 2 and 1 km.
 //   survey: every shape model of stellarium-data at 12 elements across, quadratic geometry.
 //   files:  the given shape files (km) at 12 elements across.
 #include "mesh/body_shape.h"
 #include "mesh/gmsh_mesher.h"
 #include "mesh/mesh_quality.h"
+#include "mesh/shape_reader.h"
+#include "mesh/surface_self_intersection.h"
+#include "mesh/surface_validation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -56,11 +63,69 @@ void mesh_file(const std::filesystem::path &file) {
   }
 }
 
+/// The stages of loading a shape file, each the best of 5 runs: parsing, validation (which
+/// includes the self-intersection search) and the self-intersection search alone, at the
+/// validation's tolerance (1e-9 of the bounding-box diagonal); then, as a margin, the pairs a
+/// 1000 times coarser tolerance would flag.
+void load_times(const std::filesystem::path &file) {
+  try {
+    double read = 1e9, validate = 1e9, search = 1e9;
+    std::size_t found = 0, found_coarse = 0, n_faces = 0;
+    for (int run = 0; run < 5; ++run) {
+      auto t0 = std::chrono::steady_clock::now();
+      const RawSurface raw = read_shape_file(file);
+      read = std::min(read, seconds_since(t0));
+      t0 = std::chrono::steady_clock::now();
+      const TriangleSurface surface = validate_surface(raw, 1.0);
+      validate = std::min(validate, seconds_since(t0));
+      Vec3 lo = surface.vertices[0], hi = lo;
+      for (const auto &v : surface.vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      t0 = std::chrono::steady_clock::now();
+      found = find_self_intersections(surface, 1e-9 * (hi - lo).norm()).size();
+      search = std::min(search, seconds_since(t0));
+      found_coarse = find_self_intersections(surface, 1e-6 * (hi - lo).norm()).size();
+      n_faces = surface.n_triangles();
+    }
+    std::cout << file.filename().string() << " (" << n_faces << " faces), best of 5: read " << read
+              << " s, validate " << validate << " s, of which self-intersection search " << search
+              << " s (" << found << " intersecting pairs; " << found_coarse << " at 1e-6)\n";
+  } catch (const std::exception &e) {
+    std::cout << file.filename().string() << ": " << e.what() << "\n";
+  }
+}
+
+std::vector<std::filesystem::path> stellarium_models() {
+  std::vector<std::filesystem::path> files;
+  for (const auto &entry : std::filesystem::directory_iterator("/usr/share/stellarium/models")) {
+    const std::string name = entry.path().filename().string();
+    if ((name.size() > 4 && name.substr(name.size() - 4) == ".obj") ||
+        name.find(".obj.gz") != std::string::npos)
+      files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
   const std::string mode = argc > 1 ? argv[1] : "phobos";
+  if (mode == "load") {
+    if (argc > 2 && std::string(argv[2]) == "survey")
+      for (const auto &f : stellarium_models())
+        load_times(f);
+    else if (argc > 2)
+      for (int i = 2; i < argc; ++i)
+        load_times(argv[i]);
+    else
+      load_times(ShapeParameters{}.file);
+    return 0;
+  }
   if (mode == "phobos") {
+    load_times(ShapeParameters{}.file);
     const auto start = std::chrono::steady_clock::now();
     const BodyShape shape = load_body_shape(ShapeParameters{});
     std::cout << "read + validate + body frame of m1phobos.obj.gz: " << seconds_since(start)
@@ -78,15 +143,7 @@ int main(int argc, char **argv) {
   }
   header();
   if (mode == "survey") {
-    std::vector<std::filesystem::path> files;
-    for (const auto &entry : std::filesystem::directory_iterator("/usr/share/stellarium/models")) {
-      const std::string name = entry.path().filename().string();
-      if ((name.size() > 4 && name.substr(name.size() - 4) == ".obj") ||
-          name.find(".obj.gz") != std::string::npos)
-        files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto &f : files)
+    for (const auto &f : stellarium_models())
       mesh_file(f);
     return 0;
   }

@@ -1,6 +1,6 @@
 # Tests of the mesh module: readers and validation, mass properties, meshing, deal.II builder.
 roche_add_gtest(test_mesh_shapes
-  SOURCES test_readers.cc test_mass_properties.cc
+  SOURCES test_readers.cc test_mass_properties.cc test_self_intersection.cc
   LIBS roche_mesh DEALII LABELS mesh)
 roche_add_gtest(test_mesh_meshing
   SOURCES test_meshing.cc
@@ -50,7 +50,8 @@ foreach(_case
     "nonmanifold_vertex|nonmanifold_vertex\\.obj: non-manifold vertex 1 .*2 separate fans"
     "inconsistent|inconsistent\\.obj: inconsistent orientation: face [0-9]+ \\(line [0-9]+\\) and face 5 \\(line 14\\)"
     "two_parts|two_parts\\.obj: the surface has 2 separate closed parts"
-    "torus|torus\\.obj: the surface has genus 1")
+    "torus|torus\\.obj: the surface has genus 1"
+    "self_intersecting|self_intersecting\\.obj: self-intersecting surface: face 1 \\(line 11\\) crosses face 3 \\(line 13\\) near \\([0-9.]+, 3\\.33333, 0\\) km \\(and 5 more intersecting face pairs\\)")
   string(REPLACE "|" ";" _pair "${_case}")
   list(GET _pair 0 _name)
   list(GET _pair 1 _regex)
@@ -64,8 +65,40 @@ foreach(_case
   roche_add_cli_test(mesh_error_${_name} EXPECT_ERROR "${_regex}"
                      ARGS mesh --set "Body/Shape file=${_data}/${_file}" ${_phobos})
 endforeach()
+# A second `roche mesh` in the same output folder takes the mesh from <output>/mesh-cache.
+roche_add_cli_test(mesh_reuses_cache AFTER mesh_phobos EXPECT_FILES mesh.msh mesh-report.json
+                   EXPECT_OUTPUT "tetrahedra.*\\(reused from the cache\\)"
+                   ARGS mesh --set "Output/Plots=false" ${_phobos})
+roche_add_cli_test(mesh_sphere EXPECT_FILES mesh.msh mesh-report.json
+                   EXPECT_OUTPUT "0 inverted"
+                   ARGS mesh --set "Body/Shape=sphere" --set "Body/Radius (km)=11"
+                        --set "Output/Plots=false" ${_phobos})
+roche_add_cli_test(mesh_explicit_orientation EXPECT_FILES mesh-report.json
+                   EXPECT_OUTPUT "mesh: [0-9]+ tetrahedra"
+                   ARGS mesh --set "Body/Orientation=explicit" --set "Body/Body x axis=0, 1, 0"
+                        --set "Body/Body z axis=0, 0, 1" --set "Output/Plots=false" ${_phobos})
+roche_add_cli_test(mesh_error_axes_not_perpendicular
+                   EXPECT_ERROR "Body/Body z axis = 1, 0, 1 is not perpendicular to Body/Body x axis = 1, 0, 0 \\(angle 45 deg\\)"
+                   ARGS mesh --set "Body/Orientation=explicit" --set "Body/Body z axis=1, 0, 1"
+                        ${_phobos})
 roche_add_cli_test(mesh_error_missing_file EXPECT_ERROR "no/such/shape\\.obj: no such file"
                    ARGS mesh --set "Body/Shape file=/no/such/shape.obj" ${_phobos})
 roche_add_cli_test(mesh_error_element_too_large
                    EXPECT_ERROR "Mesh/Element size \\(km\\) = 30 km is more than half the body"
                    ARGS mesh --set "Mesh/Element size (km)=30" ${_phobos})
+
+# `ctest -L mesh` runs this file's CLI tests too (roche_add_cli_test labels them "cli" only).
+get_property(_mesh_tests DIRECTORY PROPERTY TESTS)
+foreach(_t ${_mesh_tests})
+  if(_t MATCHES "^cli\\.mesh_")
+    set_property(TEST ${_t} APPEND PROPERTY LABELS mesh)
+  endif()
+endforeach()
+
+# What cli.mesh_phobos wrote into mesh-report.json: the keys and the Phobos numbers.
+add_test(NAME mesh.phobos_report_contents
+         COMMAND ${ROCHE_PYTHON} ${PROJECT_SOURCE_DIR}/tests/mesh/check_mesh_report.py
+                 ${PROJECT_BINARY_DIR}/tests/cli-output/mesh_phobos/mesh-report.json)
+set_tests_properties(cli.mesh_phobos PROPERTIES FIXTURES_SETUP cli_mesh_phobos)
+set_tests_properties(mesh.phobos_report_contents PROPERTIES LABELS "mesh"
+                     FIXTURES_REQUIRED cli_mesh_phobos)

@@ -1,5 +1,6 @@
 // Exact polyhedral mass properties against closed forms; the body frame; analytic shapes;
 // Phobos' volume and DEEVE against the published values.
+#include "base/errors.h"
 #include "mesh/analytic_shapes.h"
 #include "mesh/body_shape.h"
 #include "mesh/mass_properties.h"
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace roche::mesh;
 
@@ -104,29 +106,85 @@ TEST(MassProperties, EllipsoidClosedFormAndDeeve) {
 
 TEST(BodyFrame, RandomlyRotatedEllipsoidRecoversItsAxes) {
   const std::array<double, 3> axes{5e3, 3e3, 2e3};
-  TriangleSurface s = ellipsoid_surface(axes, 4);
+  const TriangleSurface reference = ellipsoid_surface(axes, 4);
+  // Five rotations drawn uniformly (unit quaternions from a fixed seed) and random offsets.
+  std::mt19937 random(20261213);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(-3e4, 3e4);
+  for (int trial = 0; trial < 5; ++trial) {
+    SCOPED_TRACE(trial);
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
+            .normalized();
+    const Eigen::Matrix3d r = q.toRotationMatrix();
+    const Vec3 offset(uniform(random), uniform(random), uniform(random));
+    TriangleSurface s = reference;
+    for (auto &p : s.vertices)
+      p = r * p + offset;
+    const BodyShape shape = body_shape_from_surface(s);
+    // p_body = R (p - t) must undo the rotation up to the sign of each axis: the recovered x
+    // axis is the ellipsoid's a axis, z its c axis, to 1e-9 (the triangulation is symmetric).
+    const Eigen::Matrix3d undo = shape.rotation * r;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(std::abs(undo(i, i)), 1.0, 1e-9) << i;
+    EXPECT_NEAR(shape.rotation.determinant(), 1.0, 1e-12);
+    EXPECT_NEAR((shape.translation - offset).norm(), 0.0, 1e-6);
+    // In the body frame: centre of mass at the origin, diagonal inertia, x least, z greatest.
+    EXPECT_LT(shape.mass_properties.centre_of_mass.norm(), 1e-6);
+    const Eigen::Matrix3d &inertia = shape.mass_properties.inertia;
+    EXPECT_LT(std::abs(inertia(0, 1)) + std::abs(inertia(0, 2)) + std::abs(inertia(1, 2)),
+              1e-9 * inertia.trace());
+    EXPECT_LT(inertia(0, 0), inertia(1, 1));
+    EXPECT_LT(inertia(1, 1), inertia(2, 2));
+    // DEEVE of the 5120-facet triangulation: within 0.5 % of the semiaxes.
+    const auto deeve = shape.deeve();
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(deeve[i] / axes[i], 1.0, 5e-3);
+  }
+}
+
+TEST(BodyFrame, ExplicitAxesAndAsGiven) {
+  // The 2 x 3 x 5 box, rotated and offset; the case names its long side (box z) as body x and
+  // its short side (box x) as body z, with lengths other than 1 and a 1e-5 rad tilt of z.
+  const Vec3 size(2, 3, 5), offset(10, -7, 3.5);
   const Eigen::Matrix3d r = some_rotation();
-  const Vec3 offset(1e4, 2e4, -3e4);
+  TriangleSurface s = box(size);
   for (auto &p : s.vertices)
     p = r * p + offset;
-  const BodyShape shape = body_shape_from_surface(s);
-  // p_body = R (p - t) must undo the rotation up to the sign of each axis.
-  const Eigen::Matrix3d undo = shape.rotation * r;
-  for (int i = 0; i < 3; ++i)
-    EXPECT_NEAR(std::abs(undo(i, i)), 1.0, 1e-9) << i;
+  const Vec3 x = 3.0 * r.col(2), z = 0.5 * (r.col(0) + 1e-5 * r.col(2));
+  const Eigen::Matrix3d axes = explicit_body_axes({x[0], x[1], x[2]}, {z[0], z[1], z[2]});
+  const BodyShape shape = body_shape_from_surface(s, axes);
+  EXPECT_NEAR((shape.rotation.row(0).transpose() - r.col(2)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((shape.rotation.row(2).transpose() - r.col(0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((shape.rotation.row(1).transpose() - r.col(0).cross(r.col(2))).norm(), 0.0, 1e-12);
   EXPECT_NEAR(shape.rotation.determinant(), 1.0, 1e-12);
-  EXPECT_NEAR((shape.translation - offset).norm(), 0.0, 1e-6);
-  // In the body frame: centre of mass at the origin, diagonal inertia, x least, z greatest.
-  EXPECT_LT(shape.mass_properties.centre_of_mass.norm(), 1e-6);
-  const Eigen::Matrix3d &inertia = shape.mass_properties.inertia;
-  EXPECT_LT(std::abs(inertia(0, 1)) + std::abs(inertia(0, 2)) + std::abs(inertia(1, 2)),
-            1e-9 * inertia.trace());
-  EXPECT_LT(inertia(0, 0), inertia(1, 1));
-  EXPECT_LT(inertia(1, 1), inertia(2, 2));
-  // DEEVE of the 5120-facet triangulation: within 0.5 % of the semiaxes.
-  const auto deeve = shape.deeve();
-  for (int i = 0; i < 3; ++i)
-    EXPECT_NEAR(deeve[i] / axes[i], 1.0, 5e-3);
+  EXPECT_NEAR((shape.translation - (offset + r * size / 2)).norm(), 0.0, 1e-12 * offset.norm());
+  // In the body frame the box is axis-aligned, 5 along x, 3 along y, 2 along z: diagonal inertia
+  // V/12 (3^2 + 2^2), V/12 (5^2 + 2^2), V/12 (5^2 + 3^2) to 1e-12.
+  const double v = 30;
+  const Eigen::Matrix3d expected = Vec3(v / 12 * 13, v / 12 * 29, v / 12 * 34).asDiagonal();
+  expect_matrix_near(shape.mass_properties.inertia, expected, 1e-12 * 34 * v / 12);
+  EXPECT_LT(shape.mass_properties.centre_of_mass.norm(), 1e-12 * offset.norm());
+
+  // 'as given': only the translation.
+  const BodyShape kept = body_shape_from_surface(s, false);
+  EXPECT_EQ(kept.rotation, Eigen::Matrix3d::Identity());
+  EXPECT_NEAR((kept.translation - (offset + r * size / 2)).norm(), 0.0, 1e-12 * offset.norm());
+  // (In the box's own axes x, y, z: V/12 (3^2 + 5^2), V/12 (2^2 + 5^2), V/12 (2^2 + 3^2).)
+  const Eigen::Matrix3d local = Vec3(v / 12 * 34, v / 12 * 29, v / 12 * 13).asDiagonal();
+  expect_matrix_near(kept.mass_properties.inertia, r * local * r.transpose(), 1e-12 * 34 * v);
+
+  // Impossible axes: one line naming the parameter.
+  try {
+    explicit_body_axes({1, 0, 0}, {1, 0.01, 0});
+    FAIL() << "parallel axes must be rejected";
+  } catch (const roche::InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("Body/Body z axis = 1, 0.01, 0 is not perpendicular"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(explicit_body_axes({0, 0, 0}, {0, 0, 1}), roche::InputError);
+  EXPECT_THROW(explicit_body_axes({1, 0, 0}, {0, 0, NAN}), roche::InputError);
 }
 
 TEST(AnalyticShapes, EllipsoidAndSphere) {
@@ -152,7 +210,7 @@ TEST(AnalyticShapes, EllipsoidAndSphere) {
 
 TEST(AnalyticShapes, ClosestPointOnEllipsoid) {
   const std::array<double, 3> axes{3, 2, 1};
-  for (const Vec3 p : {Vec3(4, 1, 0.5), Vec3(0.1, 0.2, 0.3), Vec3(-1, 2.5, -2)}) {
+  for (const Vec3 &p : {Vec3(4, 1, 0.5), Vec3(0.1, 0.2, 0.3), Vec3(-1, 2.5, -2)}) {
     const Vec3 q = closest_point_on_ellipsoid(axes, p);
     EXPECT_NEAR(std::pow(q[0] / 3, 2) + std::pow(q[1] / 2, 2) + q[2] * q[2], 1.0, 1e-12);
     // p - q is along the normal at q.
@@ -186,8 +244,13 @@ TEST(Deimos, LoadsWithPlausibleVolume) {
   ShapeParameters p;
   p.file = "/usr/share/stellarium/models/m2deimos.obj.gz";
   const BodyShape shape = load_body_shape(p);
-  // Thomas (1993) gives ~1000 km^3 for Deimos (15.6 x 12.0 x 10.2 km, mean radius 6.2 km).
-  EXPECT_NEAR(shape.volume() / 1000e9, 1.0, 0.05);
+  // Thomas (1993): 999.78 km^3, best-fit ellipsoid 15.6 x 12.0 x 10.2 km (semiaxes 7.8, 6.0,
+  // 5.1 km). The stellarium model: 1014.4 km^3 (+1.5 %), DEEVE 7.75, 5.97, 5.23 km.
+  EXPECT_NEAR(shape.volume() / 999.78e9, 1.0, 0.02);
+  const double thomas[3] = {7.8e3, 6.0e3, 5.1e3};
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(shape.deeve()[i] / thomas[i], 1.0, 0.03) << i;
+  EXPECT_EQ(shape.euler_characteristic, 2);
   std::cout << "Deimos: volume " << shape.volume() / 1e9 << " km^3, DEEVE "
             << shape.deeve()[0] / 1e3 << ", " << shape.deeve()[1] / 1e3 << ", "
             << shape.deeve()[2] / 1e3 << " km\n";

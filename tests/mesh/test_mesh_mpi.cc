@@ -55,8 +55,9 @@ TEST(DistributedTriangulation, CellsAndCurvedVolume) {
   const double volume = dealii::Utilities::MPI::sum(local, MPI_COMM_WORLD);
   EXPECT_EQ(dealii::Utilities::MPI::sum(owned, MPI_COMM_WORLD), mesh.n_cells());
   EXPECT_NEAR(volume / mesh.report.mesh_volume, 1.0, 1e-12);
-  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1) {
     EXPECT_LT(owned, mesh.n_cells());
+  }
 }
 
 int main(int argc, char **argv) {

@@ -4,9 +4,12 @@
 #include "mesh/body_shape.h"
 #include "mesh/geometry_accuracy.h"
 #include "mesh/gmsh_mesher.h"
+#include "mesh/gmsh_session.h"
 #include "mesh/mesh_cache.h"
 #include "mesh/mesh_quality.h"
 #include "mesh/msh_writer.h"
+
+#include <gmsh.h>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <numeric>
+#include <set>
 
 using namespace roche::mesh;
 
@@ -145,7 +149,17 @@ TEST(Meshing, ElementsAcrossSetsTheSize) {
   const BodyShape shape = ellipsoid_shape();
   MeshParameters p;
   p.elements_across = 8;
+  // 8 elements across the 2 a = 25.9 km length along x: h = 3.2375 km (1 m: vertex rounding).
   EXPECT_NEAR(element_size_for(shape, p), 2 * 12.95e3 / 8, 1.0);
+  p.element_size = 1e3; // ignored when elements_across > 0
+  const TetMesh mesh = generate_tet_mesh(shape, p);
+  print(mesh.report);
+  EXPECT_NEAR(mesh.report.element_size, 2 * 12.95e3 / 8, 1.0);
+  EXPECT_EQ(mesh.report.n_inverted, 0u);
+  // The surface is meshed at that size: the mean surface edge is 0.75-1 h (measured 0.86 h at
+  // 3.2 km).
+  EXPECT_GT(mesh.report.mean_boundary_edge, 0.75 * mesh.report.element_size);
+  EXPECT_LT(mesh.report.mean_boundary_edge, 1.0 * mesh.report.element_size);
 }
 
 TEST(Meshing, RejectsGenusOneAndHugeMeshes) {
@@ -190,5 +204,41 @@ TEST(Meshing, WritesMsh41AndCaches) {
   std::getline(in, line1);
   std::getline(in, line2);
   EXPECT_EQ(line1, "$MeshFormat");
-  EXPECT_EQ(line2.substr(0, 3), "4.1");
+  EXPECT_EQ(line2.substr(0, 4), "4.1 ");
+  in.close();
+
+  // Read back by gmsh: 10-node tetrahedra (type 11) = the cells, 6-node triangles (type 9) = the
+  // boundary faces, physical groups "body" (3) and "surface" (2), nodes = vertices + edges.
+  {
+    GmshSession session;
+    session.new_model("read-back");
+    gmsh::open(file.string());
+    // (Fresh vectors: with reused ones gmsh 4.8 returned the previous call's count.)
+    std::vector<std::size_t> tets, tet_nodes, triangles, triangle_nodes;
+    gmsh::model::mesh::getElementsByType(11, tets, tet_nodes);
+    EXPECT_EQ(tets.size(), first.n_cells());
+    EXPECT_EQ(tet_nodes.size(), 10 * first.n_cells());
+    gmsh::model::mesh::getElementsByType(9, triangles, triangle_nodes);
+    EXPECT_EQ(triangles.size(), first.boundary_faces.size());
+    std::vector<std::size_t> node_tags;
+    std::vector<double> coordinates, parametric;
+    gmsh::model::mesh::getNodes(node_tags, coordinates, parametric);
+    std::set<std::uint64_t> edges;
+    for (const auto &c : first.cells)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          edges.insert(TetMesh::edge_key(c[i], c[j]));
+    EXPECT_EQ(node_tags.size(), first.n_vertices() + edges.size());
+    // Coordinates in metres: node 1 is vertex 0.
+    for (int k = 0; k < 3; ++k)
+      EXPECT_DOUBLE_EQ(coordinates[k], first.vertices[0][k]);
+    gmsh::vectorpair groups;
+    gmsh::model::getPhysicalGroups(groups);
+    std::string body, surface;
+    gmsh::model::getPhysicalName(3, 1, body);
+    gmsh::model::getPhysicalName(2, 1, surface);
+    EXPECT_EQ(groups.size(), 2u);
+    EXPECT_EQ(body, "body");
+    EXPECT_EQ(surface, "surface");
+  }
 }

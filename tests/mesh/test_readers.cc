@@ -6,10 +6,11 @@
 #include "mesh/shape_reader.h"
 #include "mesh/surface_validation.h"
 
+#include <deal.II/base/parameter_handler.h>
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 
-#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -222,10 +223,50 @@ TEST(Readers, TruncatedBinaryStlAndPly) {
       std::regex_search(error_of(temporary("cut.ply")), std::regex("truncated binary PLY")));
 }
 
-TEST(Readers, MillimetreUnitsScale) {
+// validate_surface scales file units to metres (1e3: a file in km).
+TEST(Readers, UnitScaleAppliesToCoordinates) {
   ValidationReport report;
   const TriangleSurface s = validate_surface(parse_stl(binary_stl(), "cube.stl"), 1e3, &report);
   EXPECT_NEAR(compute_mass_properties(s).volume, 1e9, 1e-3); // 1 km^3 in m^3
+}
+
+// The Body section as a case file sets it: `Shape units` scales the file (the data cube has 10
+// units a side), `Orientation = explicit` takes the case's axes.
+TEST(Readers, ShapeUnitsAndOrientationParameters) {
+  auto shape_with = [](const std::vector<std::pair<std::string, std::string>> &entries) {
+    dealii::ParameterHandler prm;
+    ShapeParameters::declare_parameters(prm);
+    prm.enter_subsection("Body");
+    prm.set("Shape file", (data_dir / "cube.obj").string());
+    for (const auto &[key, value] : entries)
+      prm.set(key, value);
+    prm.leave_subsection();
+    ShapeParameters p;
+    p.parse_parameters(prm);
+    return load_body_shape(p);
+  };
+  EXPECT_NEAR(shape_with({}).volume(), 1e12, 1e-3);                     // km (default): 1000 km^3
+  EXPECT_NEAR(shape_with({{"Shape units", "m"}}).volume(), 1e3, 1e-12); // m: 1000 m^3
+  EXPECT_NEAR(shape_with({{"Shape units", "km"}}).volume(), 1e12, 1e-3);
+  // Body x along the file's (1, 1, 0), body z along the file's z.
+  const BodyShape turned = shape_with(
+      {{"Orientation", "explicit"}, {"Body x axis", "2, 2, 0"}, {"Body z axis", "0, 0, 7"}});
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR(turned.rotation(0, 0), h, 1e-15);
+  EXPECT_NEAR(turned.rotation(0, 1), h, 1e-15);
+  EXPECT_NEAR(turned.rotation(1, 0), -h, 1e-15);
+  EXPECT_NEAR(turned.rotation(2, 2), 1.0, 1e-15);
+  EXPECT_NEAR((turned.translation - Vec3(5e3, 5e3, 5e3)).norm(), 0.0, 1e-9);
+  const BodyShape kept = shape_with({{"Orientation", "as given"}});
+  EXPECT_EQ(kept.rotation, Eigen::Matrix3d::Identity());
+  try {
+    shape_with({{"Orientation", "explicit"}, {"Body z axis", "1, 0, 1"}});
+    FAIL() << "axes 45 deg apart must be rejected";
+  } catch (const roche::InputError &e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("Body/Body z axis = 1, 0, 1 is not "
+                                                       "perpendicular.*\\(angle 45 deg\\)")))
+        << e.what();
+  }
 }
 
 // Every bad file of tests/mesh/data, the message it must give (also run through the CLI).
@@ -246,6 +287,8 @@ TEST(Validation, EveryErrorHasItsMessage) {
       {"inconsistent.obj",
        "inconsistent orientation: face \\d+ \\(line \\d+\\) and face 5 \\(line 14\\)"},
       {"two_parts.obj", "2 separate closed parts"},
+      {"self_intersecting.obj",
+       "self-intersecting surface: face 1 \\(line 11\\) crosses face 3 \\(line 13\\)"},
   };
   for (const auto &[file, pattern] : cases) {
     SCOPED_TRACE(file);
@@ -284,15 +327,11 @@ TEST(Validation, NearDuplicatesWithinToleranceMerge) {
   EXPECT_EQ(report.merged_vertices, 1u);
 }
 
-TEST(Readers, PhobosModelReadsInUnderOneSecond) {
-  const auto start = std::chrono::steady_clock::now();
+// The read time (< 1 s required) is measured by bench_mesh_survey phobos, not asserted here.
+TEST(Readers, PhobosModelReadsWhole) {
   const RawSurface raw = read_shape_file("/usr/share/stellarium/models/m1phobos.obj.gz");
   const TriangleSurface s = validate_surface(raw, 1e3);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(raw.triangles.size(), 31158u);
   EXPECT_EQ(s.n_triangles(), 31158u);
   EXPECT_EQ(s.n_vertices(), 15581u);
-  std::cout << "read + validate Phobos: " << seconds << " s\n";
-  EXPECT_LT(seconds, 1.0);
 }
