@@ -1,6 +1,7 @@
 #include "materials/material_parameters.h"
 
 #include "base/errors.h"
+#include "materials/elastic_moduli.h"
 
 #include <cmath>
 #include <sstream>
@@ -27,6 +28,10 @@ std::string MaterialParameters::describe() const {
   std::ostringstream s;
   const auto c = cone();
   s << model << ": E = " << youngs_modulus / 1e6 << " MPa, nu = " << poisson_ratio;
+  if (bulk_shear_input) {
+    const ElasticModuli el = ElasticModuli::from_youngs_poisson(youngs_modulus, poisson_ratio);
+    s << " (from K = " << el.bulk / 1e6 << " MPa, G = " << el.shear / 1e6 << " MPa)";
+  }
   if (model != "elastic") {
     s << ", C = " << cohesion / 1e3 << " kPa, phi = " << friction_angle / deg
       << " deg, psi = " << dilatancy_angle / deg << " deg ("
@@ -49,11 +54,19 @@ void MaterialParameters::declare_parameters(dealii::ParameterHandler &prm) {
   prm.declare_entry("Model", "drucker-prager", Selection("drucker-prager|elastic"),
                     "Constitutive model: elastic-perfectly plastic Drucker-Prager, or linear "
                     "elastic only (an elastic run skips the return mapping).");
+  prm.declare_entry("Elastic constants", "E and nu", Selection("E and nu|K and G"),
+                    "Which pair of isotropic elastic constants the section gives: Young's "
+                    "modulus and Poisson's ratio, or the bulk and shear moduli (then 'Young's "
+                    "modulus' and 'Poisson's ratio' are ignored).");
   prm.declare_entry("Young's modulus (MPa)", "100", Double(0),
                     "Young's modulus E of the bulk rubble pile [MPa]. Failure distances of a "
                     "perfectly plastic body do not depend on it; displacements do.");
   prm.declare_entry("Poisson's ratio", "0.25", Double(-1, 0.5),
                     "Poisson's ratio nu [-], -1 < nu < 0.5.");
+  prm.declare_entry("Bulk modulus (MPa)", "0", Double(0),
+                    "Bulk modulus K [MPa], > 0; read only when 'Elastic constants' is 'K and G'.");
+  prm.declare_entry("Shear modulus (MPa)", "0", Double(0),
+                    "Shear modulus G [MPa], > 0; read only when 'Elastic constants' is 'K and G'.");
   prm.declare_entry("Cohesion (kPa)", "0", Double(0),
                     "Bulk cohesion C [kPa]. The paper studies 0, 0.4 and 40 kPa.");
   prm.declare_entry("Friction angle (deg)", "35", Double(0, 90),
@@ -90,8 +103,24 @@ void MaterialParameters::declare_parameters(dealii::ParameterHandler &prm) {
 void MaterialParameters::parse_parameters(dealii::ParameterHandler &prm) {
   prm.enter_subsection("Material");
   model = prm.get("Model");
-  youngs_modulus = prm.get_double("Young's modulus (MPa)") * 1e6;
-  poisson_ratio = prm.get_double("Poisson's ratio");
+  bulk_shear_input = prm.get("Elastic constants") == "K and G";
+  if (bulk_shear_input) {
+    const double K = prm.get_double("Bulk modulus (MPa)") * 1e6;
+    const double G = prm.get_double("Shear modulus (MPa)") * 1e6;
+    if (!(K > 0) || !std::isfinite(K) || !(G > 0) || !std::isfinite(G)) {
+      prm.leave_subsection();
+      throw InputError(
+          std::string("Material/") +
+          (!(K > 0) || !std::isfinite(K) ? "Bulk modulus (MPa)" : "Shear modulus (MPa)") +
+          " must be > 0 when Elastic constants = K and G");
+    }
+    // E = 9KG/(3K + G), nu = (3K - 2G)/(2(3K + G)): any K, G > 0 give E > 0, -1 < nu < 0.5.
+    youngs_modulus = 9 * K * G / (3 * K + G);
+    poisson_ratio = (3 * K - 2 * G) / (2 * (3 * K + G));
+  } else {
+    youngs_modulus = prm.get_double("Young's modulus (MPa)") * 1e6;
+    poisson_ratio = prm.get_double("Poisson's ratio");
+  }
   cohesion = prm.get_double("Cohesion (kPa)") * 1e3;
   friction_angle = prm.get_double("Friction angle (deg)") * deg;
   const std::string psi = prm.get("Dilatancy angle (deg)");

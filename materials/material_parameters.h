@@ -10,9 +10,11 @@ namespace roche::materials {
 
 struct MaterialParameters {
   std::string model = "drucker-prager"; ///< "drucker-prager" or "elastic"
-  // Elasticity, SI after parsing.
-  double youngs_modulus = 1e8; ///< E [Pa]
-  double poisson_ratio = 0.25; ///< nu [-]
+  // Elasticity, SI after parsing. A section may give (K, G) instead (`Elastic constants = K and
+  // G`); parsing converts them to the (E, nu) below, which every consumer uses.
+  double youngs_modulus = 1e8;   ///< E [Pa]
+  double poisson_ratio = 0.25;   ///< nu [-]
+  bool bulk_shear_input = false; ///< the section gave K and G (reported by describe())
   // Strength.
   double cohesion = 0;                        ///< C [Pa]
   double friction_angle = 35.0 * M_PI / 180;  ///< phi [rad]

@@ -81,7 +81,7 @@ double triangle(double t) {
 
 std::string number(double v) {
   std::ostringstream s;
-  s << std::setprecision(10) << v;
+  s << std::setprecision(10) << v + 0.0; // + 0.0: no "-0" in the table
   return s.str();
 }
 
@@ -98,8 +98,9 @@ public:
            "isotropic state at the confining stress along the path (triaxial compression or "
            "extension at constant confining stress, simple shear, hydrostatic tension to the "
            "apex, cyclic shear; stress-controlled components are solved by a local Newton "
-           "iteration with the consistent tangent) and writes material-path.csv (strain, "
-           "stress, I1, sqrt J2, yield value, region, accumulated plastic strain per step) and "
+           "iteration with the consistent tangent) and writes material-path.csv (per step: strain, "
+           "stress, I1, sqrt J2, trial yield value, region, state = accumulated and tensor "
+           "plastic strain, utilisation) and "
            "material-path.png (the path in the (I1, sqrt J2) plane with the cone). For triaxial "
            "paths it prints the limit deviator against the Drucker-Prager closed form.";
   }
@@ -131,7 +132,8 @@ public:
     csv << "step,control_strain_percent,eps_xx,eps_yy,eps_zz,eps_xy,eps_xz,eps_yz,"
            "sigma_xx_kPa,sigma_yy_kPa,sigma_zz_kPa,sigma_xy_kPa,sigma_xz_kPa,sigma_yz_kPa,"
            "I1_kPa,sqrt_J2_kPa,yield_value_kPa,region,accumulated_plastic_strain,"
-           "volumetric_plastic_strain,utilisation,newton_iterations\n";
+           "volumetric_plastic_strain,eps_p_xx,eps_p_yy,eps_p_zz,eps_p_xy,eps_p_xz,eps_p_yz,"
+           "utilisation,newton_iterations\n";
     auto row = [&](unsigned int step, double control) {
       const StressUpdateResult &r = driver.result();
       csv << step << "," << number(control * 100);
@@ -142,8 +144,10 @@ public:
       csv << "," << number(first_invariant(r.stress) / 1e3) << ","
           << number(sqrt_j2(r.stress) / 1e3) << "," << number(r.yield_value / 1e3) << ","
           << to_string(r.region) << "," << number(r.state.accumulated_plastic_strain) << ","
-          << number(trace(r.state.plastic_strain)) << "," << number(r.utilisation) << ","
-          << driver.last_iterations() << "\n";
+          << number(trace(r.state.plastic_strain));
+      for (unsigned int i = 0; i < 6; ++i)
+        csv << "," << number(r.state.plastic_strain.access_raw_entry(i));
+      csv << "," << number(r.utilisation) << "," << driver.last_iterations() << "\n";
     };
     row(0, 0);
 

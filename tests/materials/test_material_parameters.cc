@@ -115,6 +115,60 @@ TEST(MaterialParameters, ParsedSectionIsValidated) {
   EXPECT_NEAR(m.dilatancy_angle, 10 * deg, 1e-15);
 }
 
+// An empty section: the paper's outer cone, associated flow, no tension cut-off, no softening;
+// the law built from it is the paper's k = 6C cos phi/(sqrt3 (3 - sin phi)) (here C = 0: k = 0),
+// s = 2 sin phi/(sqrt3 (3 - sin phi)) with phi = 35 deg, and reports the matching.
+TEST(MaterialParameters, DefaultsAreThePapersOuterConeWithoutOptions) {
+  const MaterialParameters m = parse("");
+  EXPECT_EQ(m.model, "drucker-prager");
+  EXPECT_EQ(m.matching, ConeMatching::outer);
+  EXPECT_TRUE(m.associated);
+  EXPECT_FALSE(m.tension_cutoff);
+  EXPECT_FALSE(m.softening);
+  const auto law = make_stress_update(m);
+  const auto &p = dynamic_cast<const DruckerPrager &>(*law).parameters();
+  const double phi = 35 * deg;
+  EXPECT_FALSE(p.tension_cutoff);
+  EXPECT_FALSE(p.softening);
+  EXPECT_EQ(p.k, 0.0);
+  EXPECT_NEAR(p.s, 2 * std::sin(phi) / (std::sqrt(3.0) * (3 - std::sin(phi))), 1e-15);
+  EXPECT_EQ(p.b, p.s);
+  EXPECT_TRUE(law->symmetric_tangent());
+  EXPECT_NE(law->describe().find("DP matching outer"), std::string::npos) << law->describe();
+}
+
+// Elasticity from (K, G) in a section: the law's moduli are K and G (to rounding of the
+// conversion through E = 9KG/(3K + G), nu = (3K - 2G)/(2(3K + G))); E and nu are then ignored;
+// K or G <= 0 is rejected by name.
+TEST(MaterialParameters, BulkAndShearModuliInput) {
+  const MaterialParameters m = parse("set Elastic constants = K and G\n"
+                                     "set Bulk modulus (MPa) = 200\nset Shear modulus (MPa) = 30\n"
+                                     "set Young's modulus (MPa) = 1\nset Poisson's ratio = 0.1");
+  EXPECT_TRUE(m.bulk_shear_input);
+  const double K = 2e8, G = 3e7;
+  EXPECT_NEAR(m.youngs_modulus, 9 * K * G / (3 * K + G), 1e-15 * m.youngs_modulus);
+  EXPECT_NEAR(m.poisson_ratio, (3 * K - 2 * G) / (2 * (3 * K + G)), 1e-15);
+  const auto law = make_stress_update(m);
+  const ElasticModuli &el = dynamic_cast<const DruckerPrager &>(*law).parameters().elastic;
+  EXPECT_NEAR(el.bulk, K, 1e-12 * K);
+  EXPECT_NEAR(el.shear, G, 1e-12 * G);
+  EXPECT_NE(law->describe().find("from K = 200 MPa, G = 30 MPa"), std::string::npos)
+      << law->describe();
+  // Near-incompressible but admissible: K = 1000 G gives nu = 0.4995.
+  const MaterialParameters stiff =
+      parse("set Elastic constants = K and G\n"
+            "set Bulk modulus (MPa) = 3e4\nset Shear modulus (MPa) = 30");
+  EXPECT_NEAR(stiff.poisson_ratio, (3e3 - 2) / (2 * (3e3 + 1)), 1e-15);
+  EXPECT_NO_THROW(make_stress_update(stiff));
+  expect_input_error([] { parse("set Elastic constants = K and G\nset Shear modulus (MPa) = 30"); },
+                     "Material/Bulk modulus (MPa) must be > 0");
+  expect_input_error([] { parse("set Elastic constants = K and G\nset Bulk modulus (MPa) = 30"); },
+                     "Material/Shear modulus (MPa) must be > 0");
+  // The default ignores K and G.
+  EXPECT_FALSE(parse("set Bulk modulus (MPa) = 30").bulk_shear_input);
+  EXPECT_DOUBLE_EQ(parse("set Bulk modulus (MPa) = 30").youngs_modulus, 1e8);
+}
+
 TEST(MaterialParameters, LowLevelConstantsAreValidated) {
   DruckerPrager::Parameters p;
   p.elastic = ElasticModuli::from_youngs_poisson(1e8, 0.3);

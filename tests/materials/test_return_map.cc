@@ -38,8 +38,10 @@ double magnitude(std::mt19937_64 &rng, bool signed_value) {
 // 1e6 random trial states over 72 materials (C = 0 and 10 kPa; phi 0-60 deg; psi = phi, phi/2,
 // 0; nu 0-0.49): strains with deviatoric and volumetric parts spread over eight decades, pure
 // hydrostatic states, states within 1e-6 of the apex, and random old plastic strain. After every
-// return |f| <= 1e-10 (k + |I1|); elastic states have f <= that tolerance; no NaN anywhere; each
-// region (elastic, cone, apex) is visited.
+// return |f| <= 1e-10 (k + |I1|); elastic states have f <= that tolerance; no NaN anywhere.
+// Coverage is asserted per group (C = 0 / C > 0 x associated / non-associated): each group
+// visits elastic, cone and apex, has near-apex samples ending on both the cone and the apex, and
+// trial states far outside (f_trial > 100 (k + |I1|) of the returned stress).
 TEST(ReturnMap, YieldConditionHoldsAfterEveryReturnForOneMillionTrialStates) {
   const std::vector<Config> cs = configs();
   const int per_config = 1000000 / static_cast<int>(cs.size()) + 1;
@@ -47,9 +49,13 @@ TEST(ReturnMap, YieldConditionHoldsAfterEveryReturnForOneMillionTrialStates) {
   std::uniform_real_distribution<double> u01(0, 1);
   std::normal_distribution<double> n01;
   std::map<ReturnRegion, long> count;
+  // Per group (C > 0, associated): region counts, near-apex samples by region, far-outside trials.
+  std::map<std::pair<bool, bool>, std::map<ReturnRegion, long>> group, near_apex;
+  std::map<std::pair<bool, bool>, long> far_outside;
   double worst = 0;
   long total = 0;
   for (const Config &c : cs) {
+    const std::pair<bool, bool> key{c.C > 0, c.psi_deg < 0};
     const MaterialParameters m = material(1e8, c.nu, c.C, c.phi_deg, c.psi_deg);
     const DruckerPrager law(DruckerPrager::Parameters::from(m));
     const ConeConstants cone = m.cone();
@@ -61,7 +67,8 @@ TEST(ReturnMap, YieldConditionHoldsAfterEveryReturnForOneMillionTrialStates) {
         old.plastic_strain.access_raw_entry(j) = 1e-3 * n01(rng);
       Strain eps;
       const double kind = u01(rng);
-      if (kind < 0.1 && cone.s > 0) {
+      const bool near = kind < 0.1 && cone.s > 0;
+      if (near) {
         // Within 1e-6 of the apex (relative to max(apex, 1 kPa)), small deviator.
         const double apex = cone.k / (3 * cone.s), size = 1e-6 * std::max(apex, 1e3);
         const Stress t = stress_pq(apex + size * (2 * u01(rng) - 1), size * u01(rng), rng);
@@ -84,6 +91,11 @@ TEST(ReturnMap, YieldConditionHoldsAfterEveryReturnForOneMillionTrialStates) {
       ASSERT_TRUE(std::isfinite(f) && std::isfinite(r.utilisation) &&
                   std::isfinite(r.state.accumulated_plastic_strain));
       ++count[r.region];
+      ++group[key][r.region];
+      if (near)
+        ++near_apex[key][r.region];
+      if (r.yield_value > 100 * scale)
+        ++far_outside[key];
       if (r.region == ReturnRegion::elastic) {
         ASSERT_LE(f, 1e-10 * scale);
       } else {
@@ -96,6 +108,24 @@ TEST(ReturnMap, YieldConditionHoldsAfterEveryReturnForOneMillionTrialStates) {
     }
   }
   EXPECT_GE(total, 1000000);
+  for (bool cohesive : {false, true})
+    for (bool associated : {false, true}) {
+      const std::pair<bool, bool> key{cohesive, associated};
+      const std::string name = std::string(cohesive ? "C > 0" : "C = 0") +
+                               (associated ? ", associated" : ", non-associated");
+      for (ReturnRegion region : {ReturnRegion::elastic, ReturnRegion::cone, ReturnRegion::apex})
+        EXPECT_GT(group[key][region], 10000) << name << ": " << to_string(region);
+      EXPECT_GT(near_apex[key][ReturnRegion::cone], 1000) << name;
+      EXPECT_GT(near_apex[key][ReturnRegion::apex], 1000) << name;
+      EXPECT_GT(far_outside[key], 1000) << name;
+      std::cout << "[random] " << name << ": elastic " << group[key][ReturnRegion::elastic]
+                << ", cone " << group[key][ReturnRegion::cone] << ", apex "
+                << group[key][ReturnRegion::apex] << "; near apex: cone "
+                << near_apex[key][ReturnRegion::cone] << ", apex "
+                << near_apex[key][ReturnRegion::apex] << ", elastic "
+                << near_apex[key][ReturnRegion::elastic] << "; far outside " << far_outside[key]
+                << "\n";
+    }
   EXPECT_GT(count[ReturnRegion::elastic], 10000);
   EXPECT_GT(count[ReturnRegion::cone], 10000);
   EXPECT_GT(count[ReturnRegion::apex], 10000);
