@@ -11,13 +11,13 @@ project(roche VERSION 0.1.0 LANGUAGES CXX C)
 
 # Stop early, with one message, if deal.II lacks what the solver needs.
 set(_roche_missing "")
-foreach(_feature MPI PETSC HDF5)
+foreach(_feature MPI PETSC HDF5 GMSH)
   if(NOT DEAL_II_WITH_${_feature})
     list(APPEND _roche_missing ${_feature})
   endif()
 endforeach()
 if(_roche_missing)
-  message(FATAL_ERROR "Roche needs deal.II built with MPI, PETSc and HDF5; this deal.II "
+  message(FATAL_ERROR "Roche needs deal.II built with MPI, PETSc, HDF5 and gmsh; this deal.II "
                       "(${DEAL_II_PATH}) lacks: ${_roche_missing}. On Debian 12 run scripts/setup.")
 endif()
 

@@ -10,7 +10,9 @@ if(NOT TARGET roche_dealii)
   target_include_directories(roche_dealii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
   separate_arguments(_roche_dealii_flags UNIX_COMMAND "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
   list(FILTER _roche_dealii_flags EXCLUDE REGEX "^-g$|^-ffile-prefix-map|^-pedantic$|^-O2$")
-  target_compile_options(roche_dealii INTERFACE ${_roche_dealii_flags} -O2)
+  # -Wmissing-braces (in deal.II's set) flags every brace-elided std::array initialiser, which
+  # C++14 made valid; it buried real warnings under ~300 false ones.
+  target_compile_options(roche_dealii INTERFACE ${_roche_dealii_flags} -O2 -Wno-missing-braces)
   target_compile_definitions(roche_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS}
                                                     ${DEAL_II_USER_DEFINITIONS_RELEASE})
   separate_arguments(_roche_dealii_link UNIX_COMMAND "${DEAL_II_LINKER_FLAGS}")
@@ -35,7 +37,15 @@ function(roche_add_gtest name)
     roche_use_dealii(${name})
   endif()
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 120
-                       PROPERTIES LABELS "unit\\;${ARG_LABELS}")
+                       TEST_LIST ${name}_TESTS)
+  # Labels are set after discovery: a list in gtest_discover_tests' PROPERTIES reaches CTest
+  # split (CMake 3.25), so every test kept only "unit" and `ctest -L <module>` found none.
+  set(_labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${_labels_file}
+       "foreach(_test IN LISTS ${name}_TESTS)\n"
+       "  set_tests_properties(\"\${_test}\" PROPERTIES LABELS \"unit;${ARG_LABELS}\")\n"
+       "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels_file})
 endfunction()
 
 # roche_add_mpi_gtest(<name> NP <n> SOURCES ... LIBS ...): a GoogleTest executable run under mpirun.

@@ -2,6 +2,7 @@
 
 #include "base/errors.h"
 #include "loads/body_force.h"
+#include "solver/cell_strain.h"
 #include "solver/free_body_problem_impl.h"
 
 #include <deal.II/base/mpi.h>
@@ -546,31 +547,18 @@ double FreeBodyProblem::Impl::assemble_residual(const dealii::PETScWrappers::MPI
   dealii::TimerOutput::Scope scope(timer, "residual assembly");
   ghosted = u;
   residual = 0;
-  const unsigned n_dofs = fe->n_dofs_per_cell();
-  std::vector<dealii::types::global_dof_index> indices(n_dofs);
+  CellStrain cell_strain(*fe, *mapping, *quadrature);
+  const unsigned n_dofs = cell_strain.n_dofs();
   dealii::Vector<double> cell_vector(n_dofs);
-  std::vector<double> u_cell(n_dofs);
-  std::vector<Tensor<1, 3>> grad(n_dofs);
-  std::vector<unsigned> component(n_dofs);
-  for (unsigned i = 0; i < n_dofs; ++i)
-    component[i] = fe->system_to_component_index(i).first;
-  dealii::FEValues<3> values(*mapping, *fe, *quadrature, dealii::update_gradients);
   bool elastic = true;
   for (const auto &cell : dof_handler->active_cell_iterators())
     if (cell->is_locally_owned()) {
-      values.reinit(cell);
-      cell->get_dof_indices(indices);
-      ghosted.extract_subvector_to(indices.begin(), indices.end(), u_cell.begin());
+      cell_strain.reinit(cell, ghosted);
       cell_vector = 0;
       const unsigned first = cell_offset[cell->active_cell_index()];
       for (unsigned q = 0; q < n_q; ++q) {
-        Tensor<2, 3> du;
-        for (unsigned i = 0; i < n_dofs; ++i) {
-          grad[i] = values.shape_grad(i, q);
-          du[component[i]] += u_cell[i] * grad[i];
-        }
         auto &pt = points[first + q];
-        pt.strain = dealii::symmetrize(du);
+        pt.strain = cell_strain.at(q);
         const materials::StressUpdateResult r = material->update(pt.strain, pt.committed);
         pt.stress = r.stress;
         pt.trial = r.state;
@@ -580,9 +568,9 @@ double FreeBodyProblem::Impl::assemble_residual(const dealii::PETScWrappers::MPI
         elastic = elastic && !is_plastic(r.region);
         const Tensor<2, 3> sigma = r.stress;
         for (unsigned i = 0; i < n_dofs; ++i)
-          cell_vector[i] -= (sigma * grad[i])[component[i]] * pt.JxW;
+          cell_vector[i] -= (sigma * cell_strain.shape_grad(i))[cell_strain.component(i)] * pt.JxW;
       }
-      constraints.distribute_local_to_global(cell_vector, indices, residual);
+      constraints.distribute_local_to_global(cell_vector, cell_strain.dof_indices(), residual);
     }
   residual.compress(dealii::VectorOperation::add);
   residual += external_load;
@@ -595,34 +583,20 @@ void FreeBodyProblem::Impl::assemble_matrix(const dealii::PETScWrappers::MPI::Ve
   dealii::TimerOutput::Scope scope(timer, "matrix assembly");
   ghosted = u;
   matrix = 0;
-  const unsigned n_dofs = fe->n_dofs_per_cell();
-  std::vector<dealii::types::global_dof_index> indices(n_dofs);
+  CellStrain cell_strain(*fe, *mapping, *quadrature);
+  const unsigned n_dofs = cell_strain.n_dofs();
   dealii::FullMatrix<double> cell_matrix(n_dofs, n_dofs);
-  std::vector<double> u_cell(n_dofs);
-  std::vector<Tensor<1, 3>> grad(n_dofs);
   std::vector<double> stress_of(9 * n_dofs); // D : eps(phi_j) JxW, 3 x 3 per shape function
-  std::vector<unsigned> component(n_dofs);
-  for (unsigned i = 0; i < n_dofs; ++i)
-    component[i] = fe->system_to_component_index(i).first;
   const bool symmetric = material->symmetric_tangent();
-  dealii::FEValues<3> values(*mapping, *fe, *quadrature, dealii::update_gradients);
   bool elastic = true;
   for (const auto &cell : dof_handler->active_cell_iterators())
     if (cell->is_locally_owned()) {
-      values.reinit(cell);
-      cell->get_dof_indices(indices);
-      ghosted.extract_subvector_to(indices.begin(), indices.end(), u_cell.begin());
+      cell_strain.reinit(cell, ghosted);
       cell_matrix = 0;
       const unsigned first = cell_offset[cell->active_cell_index()];
       for (unsigned q = 0; q < n_q; ++q) {
-        Tensor<2, 3> du;
-        for (unsigned i = 0; i < n_dofs; ++i) {
-          grad[i] = values.shape_grad(i, q);
-          du[component[i]] += u_cell[i] * grad[i];
-        }
         const auto &pt = points[first + q];
-        const materials::StressUpdateResult r =
-            material->update(dealii::symmetrize(du), pt.committed);
+        const materials::StressUpdateResult r = material->update(cell_strain.at(q), pt.committed);
         elastic = elastic && !is_plastic(r.region);
         const double w = pt.JxW;
         // K_ij = eps(phi_i) : D : eps(phi_j); eps(phi_i) = sym(e_ci (x) g_i), so the double
@@ -637,8 +611,9 @@ void FreeBodyProblem::Impl::assemble_matrix(const dealii::PETScWrappers::MPI::Ve
         // D : sym(e_c (x) g) = sum_k D[.][.][c][k] g_k (minor symmetry of D); only its row c_i
         // is needed below: s_j[c_i][k] for the three components c_i.
         for (unsigned j = 0; j < n_dofs; ++j) {
-          const unsigned c = component[j];
-          const double g0 = grad[j][0] * w, g1 = grad[j][1] * w, g2 = grad[j][2] * w;
+          const unsigned c = cell_strain.component(j);
+          const Tensor<1, 3> &g = cell_strain.shape_grad(j);
+          const double g0 = g[0] * w, g1 = g[1] * w, g2 = g[2] * w;
           for (unsigned m = 0; m < 3; ++m)
             for (unsigned n = 0; n < 3; ++n)
               stress_of[9 * j + 3 * m + n] =
@@ -646,8 +621,9 @@ void FreeBodyProblem::Impl::assemble_matrix(const dealii::PETScWrappers::MPI::Ve
         }
         // K_ij += eps(phi_i) : D : eps(phi_j) = (s_j . g_i)[c_i].
         for (unsigned i = 0; i < n_dofs; ++i) {
-          const unsigned ci = component[i];
-          const double g0 = grad[i][0], g1 = grad[i][1], g2 = grad[i][2];
+          const unsigned ci = cell_strain.component(i);
+          const Tensor<1, 3> &g = cell_strain.shape_grad(i);
+          const double g0 = g[0], g1 = g[1], g2 = g[2];
           double *row = &cell_matrix(i, 0);
           for (unsigned j = symmetric ? i : 0; j < n_dofs; ++j) {
             const double *s = &stress_of[9 * j + 3 * ci];
@@ -659,7 +635,7 @@ void FreeBodyProblem::Impl::assemble_matrix(const dealii::PETScWrappers::MPI::Ve
         for (unsigned i = 0; i < n_dofs; ++i)
           for (unsigned j = 0; j < i; ++j)
             cell_matrix(i, j) = cell_matrix(j, i);
-      constraints.distribute_local_to_global(cell_matrix, indices, matrix);
+      constraints.distribute_local_to_global(cell_matrix, cell_strain.dof_indices(), matrix);
     }
   matrix.compress(dealii::VectorOperation::add);
   all_elastic = dealii::Utilities::MPI::min(elastic ? 1 : 0, comm) == 1;

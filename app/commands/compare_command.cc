@@ -52,8 +52,8 @@ public:
                       ""});
     };
     analytic_row("d_frl_RM", "fluid Roche limit");
-    analytic_row("d_strip_RM", "d_strip, second-order rigid limit (Eq. 16)");
-    analytic_row("d_strip_full_RM", "d_strip, full balance (Eq. 13)");
+    analytic_row("d_strip_RM", "d_strip, second-order rigid limit (paper Eq. 16)");
+    analytic_row("d_strip_full_RM", "d_strip, full balance (paper Eq. 12)");
     analytic_row("d_disrupt_RM", "d_disrupt, Holsapple volume-averaged");
     analytic_row("d_rrl_rotating_RM", "rigid limit with rotation");
     analytic_row("d_rrl_RM", "classic rigid Roche limit");

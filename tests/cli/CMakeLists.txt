@@ -68,7 +68,8 @@ roche_add_cli_test(compare_with_dem AFTER dem_tiny_pile EXPECT_FILES compare.csv
                    EXPECT_OUTPUT "DEM +first mass loss \\(stripping\\) +[0-9]\\.[0-9]+ R1"
                    ARGS compare ${PHOBOS_DEM})
 roche_add_cli_test(compare_without_results EXPECT_FILES compare.csv
-                   EXPECT_OUTPUT "d_strip, second-order rigid limit \\(Eq. 16\\) +2\\.03" "run `roche dem`"
+                   EXPECT_OUTPUT "d_strip, second-order rigid limit \\(paper Eq. 16\\) +2\\.03"
+                                 "d_strip, full balance \\(paper Eq. 12\\) +2\\.03" "run `roche dem`"
                    ARGS compare ${ELLIPSOID})
 
 # Accuracy/Distance tolerance (%) (app/accuracy_target.*, docs/performance.md §4): the run

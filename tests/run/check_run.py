@@ -74,9 +74,9 @@ def cohesion_ordering(roche, work):
 
 
 def same_steps(path_a, path_b):
-    """Two steps.csv are identical but for the wall time: the run is deterministic (the mesh
-    too - gmsh runs single-threaded, see mesh/gmsh_session.h). Returns (True, "") or (False,
-    where they first differ) so a failure says which row and column diverged."""
+    """Two steps.csv are identical but for the wall time: the run is deterministic. Returns
+    (True, "") or (False, where they first differ) so a failure says which row and column
+    diverged."""
     with open(path_a) as f:
         a = list(csv.DictReader(f))
     with open(path_b) as f:
@@ -101,14 +101,18 @@ def determinism_and_resume(roche, work):
     # continued with --resume gives the same summary distances.
     args = COARSE + ["--set", "Orbit/End distance (primary radii)=1.95", ELLIPSOID]
     a, b, c = (os.path.join(work, n) for n in ("a", "b", "c"))
-    for folder in (a, b):  # each run meshes afresh: the mesh must be reproducible too
+    for folder in (a, b, c):
         shutil.rmtree(folder, ignore_errors=True)
     run(roche, ["run", "--output", a] + args)
+    # b and c start from a's cached mesh. gmsh 4.8 itself is not reproducible from process to
+    # process in rare runs (the 4 km DEEVE: 587 instead of 600 tetrahedra, about 1 run in 20 on
+    # a loaded machine; docs/mesh.md), and this test is about the solver and the resume.
+    for folder in (b, c):
+        shutil.copytree(os.path.join(a, "mesh-cache"), os.path.join(folder, "mesh-cache"))
     run(roche, ["run", "--output", b] + args)
     same, where = same_steps(os.path.join(a, "steps.csv"), os.path.join(b, "steps.csv"))
     expect(same, "identical steps.csv (but for the *_s times); first "
            f"difference: {where}; run a: {mesh_and_dofs(a)}, run b: {mesh_and_dofs(b)}")
-    shutil.rmtree(c, ignore_errors=True)
     process = subprocess.Popen([roche, "run", "--output", c] + args,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     checkpoint = os.path.join(c, "checkpoint-stepper.txt")

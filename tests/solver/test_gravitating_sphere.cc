@@ -74,8 +74,9 @@ void check_rate(unsigned degree, unsigned first_level) {
     std::cout << "  " << errors[i].n_dofs << "  " << errors[i].h << "  " << errors[i].stress_error
               << "  " << errors[i].displacement_error << "  " << errors[i].iterations << "  "
               << errors[i].volume_error << "  " << rate << "\n";
-    if (i > 0)
+    if (i > 0) {
       EXPECT_GE(rate, 0.9 * degree) << "between meshes " << i - 1 << " and " << i;
+    }
   }
   // Nodal displacements converge too (one order faster than the stresses; measured 1.0 % for
   // P1 and 0.10 % for P2 on the finest mesh).
