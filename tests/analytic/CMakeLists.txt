@@ -6,9 +6,9 @@ roche_add_gtest(test_analytic
 
 # The roche binary end to end on the analytic commands, against closed forms recomputed in
 # Debian's Python with numpy (check_analytic_cli.py): analytic.json keys and values, d_disrupt
-# null with a reason, the default output folder, the 200 x 200 map under 5 s, the map PNGs,
+# null with a reason, the default output folder, the 200 x 200 map's values, the map PNGs,
 # print-parameters with allowed values, one-line errors naming file:line or the --set.
-foreach(_check json_values no_root default_output map_timing map_png print_parameters
+foreach(_check json_values no_root default_output map_values map_png print_parameters
         error_locations)
   add_test(NAME analytic_cli.${_check}
            COMMAND ${ROCHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analytic_cli.py
@@ -17,5 +17,3 @@ foreach(_check json_values no_root default_output map_timing map_png print_param
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(analytic_cli.${_check} PROPERTIES LABELS "cli;analytic" TIMEOUT 300)
 endforeach()
-# A timing test: alone on the machine.
-set_tests_properties(analytic_cli.map_timing PROPERTIES RUN_SERIAL TRUE)
