@@ -4,13 +4,44 @@
 #include "mesh/dealii_triangulation.h"
 #include "mesh/mesh_cache.h"
 
+#include <cstdio>
+
 namespace roche::app {
+
+CaseLoads make_case_loads(const CaseSystem &system, const loads::LoadParameters &parameters) {
+  CaseLoads c;
+  c.self_gravity = loads::make_self_gravity(system.shape, system.body, parameters);
+  std::shared_ptr<const loads::OrbitalField> field =
+      loads::make_orbital_field(system.primary, c.self_gravity->mass(), parameters);
+  c.density = loads::make_density_field(system.shape, system.body, parameters);
+  c.mass = loads::body_mass(system.shape, system.body, parameters);
+  if (!c.density) { // homogeneous: the field about the shape's centroid, as it always was
+    c.orbital_field = std::move(field);
+    return c;
+  }
+  c.centre_of_mass = loads::centre_of_mass(system.shape, system.body, parameters);
+  c.orbital_field = std::make_shared<loads::OffsetOrbitalField>(std::move(field), c.centre_of_mass);
+  return c;
+}
+
+std::string describe_layered_body(const CaseLoads &case_loads, const solver::ProblemInfo &info) {
+  if (!case_loads.density)
+    return {};
+  const auto &x = case_loads.centre_of_mass;
+  const auto &y = info.centre_of_mass;
+  char head[160], tail[160];
+  std::snprintf(head, sizeof head, "layered body: mass %.7e kg (elements: %.7e kg, density x %.6f)",
+                case_loads.mass, info.mass, info.density_scale);
+  std::snprintf(tail, sizeof tail,
+                "centre of mass offset (%.3f, %.3f, %.3f) km (elements: (%.3f, %.3f, %.3f) km)",
+                x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, y[0] / 1e3, y[1] / 1e3, y[2] / 1e3);
+  return std::string(head) + "; density " + case_loads.density->describe() + "; " + tail;
+}
 
 std::unique_ptr<FiniteElementModel>
 build_finite_element_model(const CaseSystem &system, const mesh::MeshParameters &mesh_parameters,
                            const solver::SolverParameters &solver_parameters,
-                           std::shared_ptr<const loads::SelfGravity> self_gravity,
-                           std::shared_ptr<const loads::OrbitalField> orbital_field,
+                           const CaseLoads &case_loads,
                            const std::filesystem::path &output_directory, MPI_Comm comm) {
   auto model = std::make_unique<FiniteElementModel>();
   model->mesh = mesh::build_or_load_mesh(
@@ -23,10 +54,16 @@ build_finite_element_model(const CaseSystem &system, const mesh::MeshParameters 
   // applied to the volume of the geometry the elements actually use - for an analytic shape
   // with P2 the boundary nodes lie on the exact surface, so the straight-sided mesh volume
   // (model->mesh.density_scale) would overcorrect by the curvature defect (4 % at 4 km).
+  // A layered body: the whole density field is scaled to the layered mass.
   if (mesh_parameters.mass_correction == mesh::MeshParameters::MassCorrection::rescale_density)
-    body_loads.mass = system.body.density * system.shape.volume();
-  body_loads.self_gravity = std::move(self_gravity);
-  body_loads.orbital_field = std::move(orbital_field);
+    body_loads.mass =
+        case_loads.density ? case_loads.mass : system.body.density * system.shape.volume();
+  if (case_loads.density)
+    body_loads.density_field = [density = case_loads.density](const dealii::Point<3> &x) {
+      return (*density)(loads::Vec3(x[0], x[1], x[2]));
+    };
+  body_loads.self_gravity = case_loads.self_gravity;
+  body_loads.orbital_field = case_loads.orbital_field;
   solver::SurfaceProjection projection;
   if (system.shape.ellipsoid_semiaxes) {
     const auto &e = *system.shape.ellipsoid_semiaxes;

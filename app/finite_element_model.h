@@ -14,10 +14,32 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include <mpi.h>
 
 namespace roche::app {
+
+/// The loads of a case's finite-element model, built once from the Loads section (shared by
+/// `roche run` and `roche solve`; `roche sweep` runs those).
+struct CaseLoads {
+  std::shared_ptr<const loads::SelfGravity> self_gravity; ///< layered with a core
+  /// Tide + rotation about the body's centre of mass (loads::centre_of_mass: off the origin for
+  /// a core file of another density, as `roche surface` uses).
+  std::shared_ptr<const loads::OrbitalField> orbital_field;
+  std::shared_ptr<const loads::LayeredDensity> density; ///< null: homogeneous body
+  loads::Vec3 centre_of_mass = loads::Vec3::Zero();     ///< body frame [m]
+  double mass = 0; ///< rho V + (rho_c - rho) V_c [kg], what the mass correction aims at
+};
+
+/// Self-gravity, orbital field (centred on the centre of mass) and density field of the case.
+/// Throws InputError for a core outside the body or a missing core file.
+CaseLoads make_case_loads(const CaseSystem &system, const loads::LoadParameters &parameters);
+
+/// One header line for a layered body: its mass, the density of each region and the centre of
+/// mass offset, closed form and on the elements (`info` of the set-up problem). Empty for a
+/// homogeneous body.
+std::string describe_layered_body(const CaseLoads &case_loads, const solver::ProblemInfo &info);
 
 struct FiniteElementModel {
   mesh::TetMesh mesh;                               ///< the tetrahedral mesh and its report
@@ -27,13 +49,12 @@ struct FiniteElementModel {
 
 /// Mesh the case's body (rank 0 meshes or reads `<output>/mesh-cache`, every process gets the
 /// same mesh), and set up the free-body problem with the density corrected for the mesh
-/// volume, the given self-gravity and orbital field, and - for an analytic shape - the exact
-/// surface for the quadratic geometry. Collective over `comm`.
+/// volume, the case's self-gravity, orbital field and density field (a core), and - for an
+/// analytic shape - the exact surface for the quadratic geometry. Collective over `comm`.
 std::unique_ptr<FiniteElementModel>
 build_finite_element_model(const CaseSystem &system, const mesh::MeshParameters &mesh_parameters,
                            const solver::SolverParameters &solver_parameters,
-                           std::shared_ptr<const loads::SelfGravity> self_gravity,
-                           std::shared_ptr<const loads::OrbitalField> orbital_field,
+                           const CaseLoads &case_loads,
                            const std::filesystem::path &output_directory, MPI_Comm comm);
 
 } // namespace roche::app

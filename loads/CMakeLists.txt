@@ -6,6 +6,7 @@ add_library(roche_loads STATIC
   ellipsoid_gravity.cc
   polyhedron_gravity.cc
   layered_gravity.cc
+  layered_density.cc
   point_mass_tide.cc
   equilibration.cc
   load_parameters.cc

@@ -1,6 +1,8 @@
 #pragma once
-// Body-force interfaces (design.md §3), per unit mass, body frame, SI. Batched: evaluate many
-// points per call so the polyhedral sum can be vectorised and threaded.
+// Body-force interfaces (design.md §3), per unit mass, body frame, SI. Two interfaces because the
+// two parts differ in their dependence on the orbital distance: SelfGravity (independent of d,
+// evaluated once per mesh) and OrbitalField (tide + rotation at distance d). Both are batched:
+// evaluate many points per call so the sums can be vectorised and threaded.
 #include <Eigen/Core>
 
 #include <memory>
@@ -30,7 +32,47 @@ public:
   virtual ~OrbitalField() = default;
   /// Acceleration [m s^-2] at body-frame point x when the primary is at (d, 0, 0), d [m].
   virtual Vec3 acceleration(const Vec3 &x, double d) const = 0;
+  /// Batched: the field at every point for one distance d [m]. The default loops over the
+  /// single-point call; models override it with a threaded loop.
+  virtual std::vector<Vec3> acceleration(const std::vector<Vec3> &points, double d) const {
+    std::vector<Vec3> result;
+    result.reserve(points.size());
+    for (const Vec3 &x : points)
+      result.push_back(acceleration(x, d));
+    return result;
+  }
   virtual std::string describe() const = 0;
+};
+
+/// An orbital field about a centre of mass that is not the body-frame origin (a layered body
+/// with an off-centre core): `inner` evaluated at x - centre, so that the tide and the rotation
+/// axis refer to the true centre of mass.
+class OffsetOrbitalField : public OrbitalField {
+public:
+  OffsetOrbitalField(const OrbitalField &inner, const Vec3 &centre)
+      : inner_(inner)
+      , centre_(centre) {}
+  /// The same, sharing ownership of `inner` (non-null).
+  OffsetOrbitalField(std::shared_ptr<const OrbitalField> inner, const Vec3 &centre)
+      : owned_(std::move(inner))
+      , inner_(*owned_)
+      , centre_(centre) {}
+  Vec3 acceleration(const Vec3 &x, double d) const override {
+    return inner_.acceleration(Vec3(x - centre_), d);
+  }
+  std::vector<Vec3> acceleration(const std::vector<Vec3> &points, double d) const override {
+    std::vector<Vec3> shifted(points);
+    for (Vec3 &x : shifted)
+      x -= centre_;
+    return inner_.acceleration(shifted, d);
+  }
+  std::string describe() const override { return inner_.describe(); }
+  const Vec3 &centre() const { return centre_; }
+
+private:
+  std::shared_ptr<const OrbitalField> owned_; ///< null unless constructed from a shared_ptr
+  const OrbitalField &inner_;
+  Vec3 centre_;
 };
 
 } // namespace roche::loads

@@ -6,6 +6,7 @@
 #include "loads/layered_gravity.h"
 #include "loads/polyhedron_gravity.h"
 #include "mesh/analytic_shapes.h"
+#include "mesh/mass_properties.h"
 #include "mesh/shape_reader.h"
 #include "mesh/surface_validation.h"
 
@@ -152,6 +153,61 @@ std::unique_ptr<SelfGravity> make_self_gravity(const mesh::BodyShape &shape,
     inner = std::make_shared<PolyhedronGravity>(core, contrast);
   return std::make_unique<LayeredGravity>(
       std::vector<std::shared_ptr<const SelfGravity>>{outer, inner});
+}
+
+Vec3 centre_of_mass(const mesh::BodyShape &shape, const BodyParameters &body,
+                    const LoadParameters &loads) {
+  if (loads.core != LoadParameters::CoreKind::file)
+    return Vec3::Zero(); // the body frame's origin is the homogeneous shape's centroid
+  // The shape's own properties (computed here if the shape came without them).
+  const mesh::MassProperties own = shape.mass_properties.volume > 0
+                                       ? shape.mass_properties
+                                       : mesh::compute_mass_properties(shape.surface);
+  const double volume = own.volume;
+  const Vec3 shape_centre = shape.ellipsoid_semiaxes ? Vec3::Zero() : own.centre_of_mass;
+  const auto core = mesh::compute_mass_properties(core_surface(shape, loads));
+  const double contrast = loads.core_density - body.density;
+  const double mass = body.density * volume + contrast * core.volume;
+  return (body.density * volume * shape_centre + contrast * core.volume * core.centre_of_mass) /
+         mass;
+}
+
+std::shared_ptr<const LayeredDensity> make_density_field(const mesh::BodyShape &shape,
+                                                         const BodyParameters &body,
+                                                         const LoadParameters &loads) {
+  std::shared_ptr<const Region> region;
+  switch (loads.core) {
+  case LoadParameters::CoreKind::none:
+    return nullptr;
+  case LoadParameters::CoreKind::ellipsoid:
+    require_inside(shape.surface, core_surface(shape, loads));
+    region = std::make_shared<EllipsoidRegion>(loads.core_semiaxes);
+    break;
+  case LoadParameters::CoreKind::file: {
+    auto core = core_surface(shape, loads);
+    require_inside(shape.surface, core);
+    region = std::make_shared<SurfaceRegion>(std::move(core));
+    break;
+  }
+  }
+  return std::make_shared<LayeredDensity>(
+      body.density, std::vector<LayeredDensity::Layer>{{region, loads.core_density}});
+}
+
+double body_mass(const mesh::BodyShape &shape, const BodyParameters &body,
+                 const LoadParameters &loads) {
+  const double volume = shape.mass_properties.volume > 0
+                            ? shape.mass_properties.volume
+                            : mesh::compute_mass_properties(shape.surface).volume;
+  double core_volume = 0;
+  if (loads.core == LoadParameters::CoreKind::ellipsoid)
+    core_volume =
+        4.0 / 3.0 * M_PI * loads.core_semiaxes[0] * loads.core_semiaxes[1] * loads.core_semiaxes[2];
+  else if (loads.core == LoadParameters::CoreKind::file)
+    core_volume = mesh::compute_mass_properties(core_surface(shape, loads)).volume;
+  if (loads.core == LoadParameters::CoreKind::none)
+    return body.density * volume;
+  return body.density * volume + (loads.core_density - body.density) * core_volume;
 }
 
 std::unique_ptr<PointMassTide> make_orbital_field(const PrimaryParameters &primary,

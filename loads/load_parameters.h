@@ -2,6 +2,7 @@
 // The `Loads` section: which body-force models a case uses (design.md §3), and the factories
 // that build them for the case's shape.
 #include "loads/body_force.h"
+#include "loads/layered_density.h"
 #include "loads/point_mass_tide.h"
 #include "loads/primary_parameters.h"
 #include "mesh/body_shape.h"
@@ -46,6 +47,26 @@ struct LoadParameters {
 std::unique_ptr<SelfGravity> make_self_gravity(const mesh::BodyShape &shape,
                                                const BodyParameters &body,
                                                const LoadParameters &loads);
+
+/// Centre of mass [m] of the case's body in the body frame of `shape` (whose origin is the
+/// centroid of the homogeneous shape): 0 without a core or with the ellipsoidal core (centred at
+/// the origin), else shifted by the core file's density contrast, (rho_c - rho) V_c c_c / M.
+/// (The body axes stay those of the homogeneous shape.)
+Vec3 centre_of_mass(const mesh::BodyShape &shape, const BodyParameters &body,
+                    const LoadParameters &loads);
+
+/// The density field of a layered body in the body frame of `shape` (the same core as
+/// make_self_gravity: an ellipsoid centred at the origin, or the core file's surface), or null
+/// without a core (homogeneous at body.density). Throws InputError as make_self_gravity does.
+std::shared_ptr<const LayeredDensity> make_density_field(const mesh::BodyShape &shape,
+                                                         const BodyParameters &body,
+                                                         const LoadParameters &loads);
+
+/// Mass [kg] of the case's body: rho V without a core, rho V + (rho_c - rho) V_c with one (V
+/// the shape's volume, V_c that of the core: closed form for an ellipsoid, polyhedral for a
+/// file).
+double body_mass(const mesh::BodyShape &shape, const BodyParameters &body,
+                 const LoadParameters &loads);
 
 /// Tide of `primary` plus rotation as the case asks; satellite_mass [kg] enters w^2.
 std::unique_ptr<PointMassTide> make_orbital_field(const PrimaryParameters &primary,

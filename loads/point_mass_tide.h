@@ -31,7 +31,7 @@ public:
   std::string describe() const override;
 
   /// Batched: the field at every point for one distance (OpenMP over points).
-  std::vector<Vec3> acceleration(const std::vector<Vec3> &points, double d) const;
+  std::vector<Vec3> acceleration(const std::vector<Vec3> &points, double d) const override;
   /// The tide alone and the rotation alone [m s^-2].
   Vec3 tide(const Vec3 &x, double d) const;
   Vec3 rotation(const Vec3 &x, double d) const;

@@ -67,10 +67,11 @@ SurfaceAnalysis::SurfaceAnalysis(const mesh::TriangleSurface &surface, const Sel
 double SurfaceAnalysis::max_normal_acceleration(double d, std::size_t *facet) const {
   double best = -std::numeric_limits<double>::infinity();
   std::size_t where = 0;
+  const std::vector<Vec3> orbital = orbit_.acceleration(centroids_, d);
   for (std::size_t t = 0; t < centroids_.size(); ++t) {
     if (excluded_[t])
       continue;
-    const double an = (gravity_[t] + orbit_.acceleration(centroids_[t], d)).dot(normals_[t]);
+    const double an = (gravity_[t] + orbital[t]).dot(normals_[t]);
     if (an > best) {
       best = an;
       where = t;
@@ -90,8 +91,9 @@ SurfaceState SurfaceAnalysis::at(double d) const {
   s.slope.resize(n);
   s.max_normal_acceleration = -std::numeric_limits<double>::infinity();
   double steep_area = 0;
+  const std::vector<Vec3> orbital = orbit_.acceleration(centroids_, d);
   for (std::size_t t = 0; t < n; ++t) {
-    const Vec3 a = gravity_[t] + orbit_.acceleration(centroids_[t], d);
+    const Vec3 a = gravity_[t] + orbital[t];
     const double an = a.dot(normals_[t]);
     const double norm = a.norm();
     // Slope: angle between a and the inward normal -n.

@@ -247,11 +247,45 @@ void FreeBodyProblem::Impl::setup_quadrature_points() {
   dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 4), comm,
                               dealii::ArrayView<double>(global, 4));
   info.volume = global[0];
-  if (loads.mass > 0)
-    loads.density = loads.mass / info.volume;
-  info.mass = loads.density * global[0];
-  info.centre_of_mass =
-      Point<3>(global[1] / global[0], global[2] / global[0], global[3] / global[0]);
+  if (!loads.density_field) {
+    // Uniform density: one value everywhere (kept apart from the field path below so that a
+    // homogeneous body gives the same bits as before the field existed).
+    const double given = loads.density;
+    if (loads.mass > 0)
+      loads.density = loads.mass / info.volume;
+    info.mass = loads.density * global[0];
+    info.centre_of_mass =
+        Point<3>(global[1] / global[0], global[2] / global[0], global[3] / global[0]);
+    info.density_scale = loads.density / given;
+    for (auto &pt : points)
+      pt.density = loads.density;
+  } else {
+    // Density field, evaluated once per quadrature point; mass, centre of mass (and every
+    // later load, inertia and mass-weighted sum) use it. A mass correction rescales the whole
+    // field by mass / int rho dV over the element geometry.
+    double moments[4] = {0, 0, 0, 0}; // mass, first mass moments
+    for (auto &pt : points) {
+      pt.density = loads.density_field(pt.x);
+      if (!(pt.density > 0) || !std::isfinite(pt.density)) {
+        std::ostringstream m;
+        m << "the density field is " << pt.density << " kg/m^3 at (" << pt.x[0] << ", " << pt.x[1]
+          << ", " << pt.x[2] << ") m: it must be > 0";
+        throw InputError(m.str());
+      }
+      moments[0] += pt.density * pt.JxW;
+      for (int d = 0; d < 3; ++d)
+        moments[1 + d] += pt.density * pt.x[d] * pt.JxW;
+    }
+    double total[4];
+    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(moments, 4), comm,
+                                dealii::ArrayView<double>(total, 4));
+    const double scale = loads.mass > 0 ? loads.mass / total[0] : 1.0;
+    for (auto &pt : points)
+      pt.density *= scale;
+    info.mass = scale * total[0];
+    info.density_scale = scale;
+    info.centre_of_mass = Point<3>(total[1] / total[0], total[2] / total[0], total[3] / total[0]);
+  }
 
   // Self-gravity does not depend on the distance: evaluate it once, here (design.md §3), at
   // the quadrature points, or at the nodes and interpolated with the element's own basis
@@ -356,7 +390,8 @@ void FreeBodyProblem::Impl::setup_rigid_modes() {
           Tensor<1, 3> r;
           for (unsigned j = 0; j < n_dofs; ++j)
             r[fe->system_to_component_index(j).first] += mode_cell[j] * values.shape_value(j, q);
-          const double w = loads.density * values.JxW(q);
+          const double w =
+              points[cell_offset[cell->active_cell_index()] + q].density * values.JxW(q);
           for (unsigned i = 0; i < n_dofs; ++i)
             cell_vector[i] +=
                 w * r[fe->system_to_component_index(i).first] * values.shape_value(i, q);
@@ -378,7 +413,6 @@ void FreeBodyProblem::Impl::setup_rigid_modes() {
 
 LoadBalance FreeBodyProblem::Impl::assemble_external_load(double distance, double load_factor) {
   dealii::TimerOutput::Scope scope(timer, "load assembly");
-  const double rho = loads.density;
   const Point<3> xc = info.centre_of_mass;
 
   // Body force at the quadrature points.
@@ -438,9 +472,9 @@ LoadBalance FreeBodyProblem::Impl::assemble_external_load(double distance, doubl
     sums[7] += r.norm() * f.norm();
   };
   for (const auto &pt : points) {
-    accumulate(pt.x, rho * pt.JxW * pt.body_force, local);
+    accumulate(pt.x, pt.density * pt.JxW * pt.body_force, local);
     const Tensor<1, 3> r = pt.x - xc;
-    const double w = rho * pt.JxW;
+    const double w = pt.density * pt.JxW;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         local[8 + 3 * i + j] += w * ((i == j ? r.norm_square() : 0.0) - r[i] * r[j]);
@@ -477,7 +511,7 @@ LoadBalance FreeBodyProblem::Impl::assemble_external_load(double distance, doubl
     double check_local[8] = {};
     for (auto &pt : points) {
       pt.body_force -= a0t + cross(alphat, pt.x - xc);
-      accumulate(pt.x, rho * pt.JxW * pt.body_force, check_local);
+      accumulate(pt.x, pt.density * pt.JxW * pt.body_force, check_local);
     }
     for (const auto &fp : face_points)
       for (const auto &p : fp)
@@ -511,7 +545,7 @@ LoadBalance FreeBodyProblem::Impl::assemble_external_load(double distance, doubl
       const unsigned first = cell_offset[cell->active_cell_index()];
       for (unsigned q = 0; q < n_q; ++q) {
         const auto &pt = points[first + q];
-        const Tensor<1, 3> f = rho * pt.JxW * pt.body_force;
+        const Tensor<1, 3> f = pt.density * pt.JxW * pt.body_force;
         for (unsigned i = 0; i < n_dofs; ++i)
           cell_vector[i] += f[component[i]] * values.shape_value(i, q);
       }
@@ -719,8 +753,8 @@ FreeBodyProblem::FreeBodyProblem(MPI_Comm comm, const dealii::Triangulation<3, 3
   parameters.validate();
   if (!impl_->material)
     throw InputError("FreeBodyProblem: no material");
-  if (!(impl_->loads.density > 0))
-    throw InputError("FreeBodyProblem: density must be > 0");
+  if (!(impl_->loads.density > 0) && !impl_->loads.density_field)
+    throw InputError("FreeBodyProblem: density must be > 0 (or a density field given)");
   {
     dealii::TimerOutput::Scope scope(impl_->timer, "setup");
     impl_->setup_mesh(mesh);
@@ -1063,6 +1097,7 @@ void FreeBodyProblem::for_each_quadrature_point(
         view.q = q;
         view.x = pt.x;
         view.JxW = pt.JxW;
+        view.density = pt.density;
         view.strain = pt.strain;
         view.stress = pt.stress;
         view.state = pt.trial;

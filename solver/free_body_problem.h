@@ -48,11 +48,20 @@ struct SurfaceTraction {
       traction;
 };
 
+/// Density [kg m^-3] at a body-frame point [m] (a layered body: loads/layered_density.h).
+using DensityField = std::function<double(const dealii::Point<3> &)>;
+
 /// Everything that loads the body. Body force per unit mass b = g_self + g_orbit(x; d).
 struct BodyLoads {
-  double density = 0; ///< [kg m^-3], > 0
-  /// If > 0 [kg]: the density is replaced by mass / (volume of the discrete geometry), so the
-  /// body carries this mass whatever geometry the elements use (straight or isoparametric).
+  double density = 0; ///< [kg m^-3], > 0 (unless density_field is given)
+  /// Optional non-uniform density (a core of another density). Evaluated once per quadrature
+  /// point at setup and stored there; mass, centre of mass, body-force load, inertia relief
+  /// (mass and inertia tensor) and the mass-weighted rigid-motion constraints all use it.
+  /// Empty: `density` everywhere. Must be > 0 at every quadrature point (InputError).
+  DensityField density_field;
+  /// If > 0 [kg]: the density (or the whole density field) is scaled by mass / int rho dV over
+  /// the discrete geometry, so the body carries this mass whatever geometry the elements use
+  /// (straight or isoparametric).
   double mass = 0;
   /// Self-gravity, evaluated once per mesh at the quadrature points (or at the nodes and
   /// interpolated, Solver/Self-gravity at nodes) (null: none).
@@ -81,6 +90,7 @@ struct QuadraturePointView {
   unsigned q = 0;
   dealii::Point<3> x; ///< position [m]
   double JxW = 0;     ///< volume weight [m^3]
+  double density = 0; ///< [kg m^-3] (field value, mass-corrected)
   dealii::SymmetricTensor<2, 3> strain;
   dealii::SymmetricTensor<2, 3> stress; ///< [Pa]
   materials::MaterialPointState state;  ///< trial (uncommitted) history
@@ -97,8 +107,10 @@ struct ProblemInfo {
   unsigned degree = 2;
   std::string mapping; ///< "linear" or "quadratic (isoparametric)"
   double volume = 0;   ///< of the mapped mesh [m^3]
-  double mass = 0;     ///< [kg]
-  dealii::Point<3> centre_of_mass;
+  double mass = 0;     ///< [kg], int rho dV over the mapped mesh
+  /// Factor the mass correction applied to the given density (field); 1 without one.
+  double density_scale = 1;
+  dealii::Point<3> centre_of_mass;       ///< mass-weighted (density field) [m]
   std::string linear_solver;             ///< what `automatic` resolved to
   double setup_time = 0;                 ///< constructor wall time [s]
   double self_gravity_time = 0;          ///< evaluating it (once per mesh) [s]

@@ -116,12 +116,10 @@ int RunCommand::run(const CommandContext &context) const {
   }
 
   // 2. Self-gravity once per shape; rigid-body lift-off of the real surface.
-  std::shared_ptr<const loads::SelfGravity> self_gravity =
-      loads::make_self_gravity(system.shape, system.body, load_parameters);
-  std::shared_ptr<const loads::OrbitalField> orbital_field =
-      loads::make_orbital_field(system.primary, self_gravity->mass(), load_parameters);
-  const loads::SurfaceAnalysis surface(system.shape.surface, *self_gravity, *orbital_field,
-                                       system.material.friction_angle);
+  //    With a core: layered gravity and density, tide and rotation about the centre of mass.
+  const CaseLoads case_loads = make_case_loads(system, load_parameters);
+  const loads::SurfaceAnalysis surface(system.shape.surface, *case_loads.self_gravity,
+                                       *case_loads.orbital_field, system.material.friction_angle);
   const auto lift =
       surface.lift_off(R + system.ellipsoid.a, 2.0 * orbit.start_distance * R, 1e-4 * R);
   {
@@ -132,12 +130,14 @@ int RunCommand::run(const CommandContext &context) const {
   }
 
   // 3. Mesh and finite-element problem (set up once; self-gravity at quadrature points cached).
-  const auto model = build_finite_element_model(system, mesh_parameters, solver_parameters,
-                                                self_gravity, orbital_field, dir, comm);
+  const auto model =
+      build_finite_element_model(system, mesh_parameters, solver_parameters, case_loads, dir, comm);
   const mesh::TetMesh &tet = model->mesh;
   solver::FreeBodyProblem &fe = *model->problem;
   const auto info = fe.info();
   say("  " + fe.describe());
+  if (const std::string layered = describe_layered_body(case_loads, info); !layered.empty())
+    say("  " + layered);
   say("  mesh: " + std::to_string(tet.n_cells()) + " tetrahedra, element size " +
       std::to_string(tet.report.element_size / 1e3) + " km; " + std::to_string(info.n_dofs) +
       " DOFs on " + std::to_string(info.n_processes) + " process(es)\n");
@@ -233,8 +233,10 @@ int RunCommand::run(const CommandContext &context) const {
   mesh_json["mesh_volume_km3"] = info.volume / 1e9;
   mesh_json["shape_volume_km3"] = system.shape.volume() / 1e9;
   // Density used on the discrete geometry / the body's density (Mesh/Mass correction).
-  mesh_json["density_scale"] = info.mass / (system.body.density * info.volume);
+  mesh_json["density_scale"] = info.density_scale;
   mesh_json["mass_kg"] = info.mass;
+  mesh_json["centre_of_mass_km"] = std::vector<double>{
+      info.centre_of_mass[0] / 1e3, info.centre_of_mass[1] / 1e3, info.centre_of_mass[2] / 1e3};
   summary["mesh"] = mesh_json;
   if (resolution) {
     Json target = Json::object();

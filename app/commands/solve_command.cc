@@ -114,18 +114,18 @@ int SolveCommand::run(const CommandContext &context) const {
       std::to_string(d / 1e3) + " km) -> " + dir.string());
 
   // Loads: self-gravity once (evaluated at the quadrature points by the problem), orbital field.
-  std::shared_ptr<const loads::SelfGravity> self_gravity =
-      loads::make_self_gravity(system.shape, system.body, load_parameters);
-  std::shared_ptr<const loads::OrbitalField> orbital_field =
-      loads::make_orbital_field(system.primary, self_gravity->mass(), load_parameters);
+  // With a core: layered gravity and density, tide and rotation about the centre of mass.
+  const CaseLoads case_loads = make_case_loads(system, load_parameters);
 
   // Mesh (cached, the same on every process) and the finite-element problem.
-  const auto model = build_finite_element_model(system, mesh_parameters, solver_parameters,
-                                                self_gravity, orbital_field, dir, comm);
+  const auto model =
+      build_finite_element_model(system, mesh_parameters, solver_parameters, case_loads, dir, comm);
   const mesh::TetMesh &tet = model->mesh;
   solver::FreeBodyProblem &problem = *model->problem;
   const auto info = problem.info();
   say("  " + problem.describe());
+  if (const std::string layered = describe_layered_body(case_loads, info); !layered.empty())
+    say("  " + layered);
   say("  mesh: " + std::to_string(tet.n_cells()) + " tetrahedra (element size " +
       std::to_string(tet.report.element_size / 1e3) + " km, " + tet.report.geometry +
       " geometry); setup " + std::to_string(info.setup_time) + " s");
@@ -219,6 +219,9 @@ int SolveCommand::run(const CommandContext &context) const {
     j["n_processes"] = info.n_processes;
     j["mesh_volume_m3"] = info.volume;
     j["mass_kg"] = info.mass;
+    j["density_scale"] = info.density_scale;
+    j["centre_of_mass_km"] = std::vector<double>{
+        info.centre_of_mass[0] / 1e3, info.centre_of_mass[1] / 1e3, info.centre_of_mass[2] / 1e3};
     j["setup_seconds"] = info.setup_time;
     j["wall_seconds"] = wall;
     j["fields"] = solver_parameters.output_format == solver::OutputFormat::none

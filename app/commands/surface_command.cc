@@ -25,7 +25,7 @@ namespace roche::app {
 
 namespace {
 
-std::vector<double> parse_distance_list(const std::string &text) {
+std::vector<double> parse_distance_list(const std::string &option, const std::string &text) {
   std::vector<double> values;
   std::istringstream in(text);
   std::string item;
@@ -38,8 +38,9 @@ std::vector<double> parse_distance_list(const std::string &text) {
       used = 0;
     }
     if (used == 0 || !(v > 0))
-      throw InputError("--map-distances must be a comma-separated list of positive distances in "
-                       "primary radii (got '" +
+      throw InputError("--" + option +
+                       " must be a comma-separated list of positive distances in primary radii "
+                       "(got '" +
                        text + "')");
     values.push_back(v);
   }
@@ -66,7 +67,8 @@ public:
   }
   std::string description() const override {
     return "On every facet of the body's surface (body frame), at orbital distances from "
-           "Orbit/Start distance down to Orbit/End distance in steps of Orbit/Step, computes the "
+           "Orbit/Start distance down to Orbit/End distance in steps of Orbit/Step (or at the "
+           "--distances list), computes the "
            "net acceleration in the co-rotating frame (self-gravity of the Loads section's model, "
            "computed once, plus tide and rotation), its outward normal component and the slope "
            "(angle between the net acceleration and the inward normal). Finds d_lift, the largest "
@@ -79,9 +81,14 @@ public:
     declare_case_parameters(prm);
   }
   std::vector<OptionSpec> options() const override {
-    return {{"map-distances", "D1,D2,...",
-             "distances of the surface maps [primary radii]; default: start, d_lift, end"},
-            {"no-plots", "", "write the data files only, draw no pictures"}};
+    return {
+        {"distances", "D1,D2,...",
+         "distances of the slope-fraction curve, table and JSON [primary radii]; default: "
+         "the Orbit section's range"},
+        {"map-distances", "D1,D2,...",
+         "distances of the surface maps [primary radii]; default: the outermost distance, d_lift "
+         "and the innermost"},
+        {"no-plots", "", "write the data files only, draw no pictures"}};
   }
 
   int run(const CommandContext &context) const override {
@@ -97,8 +104,12 @@ public:
 
     const auto gravity = loads::make_self_gravity(system.shape, system.body, load_parameters);
     const auto field = loads::make_orbital_field(system.primary, gravity->mass(), load_parameters);
+    // Tide and rotation about the true centre of mass (off the origin only for a core file of a
+    // different density, placed off the shape's centroid).
+    const loads::Vec3 centre = loads::centre_of_mass(system.shape, system.body, load_parameters);
+    const loads::OffsetOrbitalField orbital(*field, centre);
     const auto t_gravity = std::chrono::steady_clock::now();
-    const loads::SurfaceAnalysis analysis(surface, *gravity, *field,
+    const loads::SurfaceAnalysis analysis(surface, *gravity, orbital,
                                           system.material.friction_angle);
     const double gravity_seconds = seconds_since(t_gravity);
 
@@ -115,12 +126,17 @@ public:
 
     // The distance grid of the Orbit section.
     std::vector<double> distances_RM;
-    const int n_steps = static_cast<int>(
-        std::floor((orbit.start_distance - orbit.end_distance) / orbit.step + 1e-9));
-    for (int i = 0; i <= n_steps; ++i)
-      distances_RM.push_back(orbit.start_distance - i * orbit.step);
-    if (distances_RM.back() > orbit.end_distance + 1e-9)
-      distances_RM.push_back(orbit.end_distance);
+    if (context.has_option("distances")) {
+      distances_RM = parse_distance_list("distances", context.options.at("distances"));
+      std::sort(distances_RM.rbegin(), distances_RM.rend()); // outermost first, as the orbit
+    } else {
+      const int n_steps = static_cast<int>(
+          std::floor((orbit.start_distance - orbit.end_distance) / orbit.step + 1e-9));
+      for (int i = 0; i <= n_steps; ++i)
+        distances_RM.push_back(orbit.start_distance - i * orbit.step);
+      if (distances_RM.back() > orbit.end_distance + 1e-9)
+        distances_RM.push_back(orbit.end_distance);
+    }
     std::vector<double> slope_fraction, max_outward;
     std::vector<std::array<double, 3>> max_point_km;
     for (double d : distances_RM) {
@@ -134,13 +150,15 @@ public:
     // Map distances.
     std::vector<double> map_RM;
     if (context.has_option("map-distances"))
-      map_RM = parse_distance_list(context.options.at("map-distances"));
+      map_RM = parse_distance_list("map-distances", context.options.at("map-distances"));
     else {
-      map_RM.push_back(orbit.start_distance);
-      if (lift.distance &&
-          *lift.distance / R1<orbit.start_distance && * lift.distance / R1> orbit.end_distance)
-        map_RM.push_back(std::round(*lift.distance / R1 * 1000) / 1000);
-      map_RM.push_back(orbit.end_distance);
+      const double outer = distances_RM.front(), inner = distances_RM.back();
+      map_RM.push_back(outer);
+      const double lift_RM = lift.distance ? *lift.distance / R1 : 0.0;
+      if (lift_RM < outer && lift_RM > inner)
+        map_RM.push_back(std::round(lift_RM * 1000) / 1000);
+      if (inner < outer)
+        map_RM.push_back(inner);
     }
 
     const auto &out = context.output_directory;
@@ -157,11 +175,12 @@ public:
     for (double d : map_RM) {
       const auto state = analysis.at(d * R1);
       std::ostringstream csv;
-      csv << "slope_deg,normal_acceleration_m_s2,acceleration_m_s2\n";
+      // lift_candidate = 0: a sliver facet left out of the d_lift search (SurfaceAnalysis).
+      csv << "slope_deg,normal_acceleration_m_s2,acceleration_m_s2,lift_candidate\n";
       csv.precision(8);
       for (std::size_t t = 0; t < state.slope.size(); ++t)
         csv << state.slope[t] / constants::deg << "," << state.normal_acceleration[t] << ","
-            << state.net_acceleration[t].norm() << "\n";
+            << state.net_acceleration[t].norm() << "," << (analysis.excluded()[t] ? 0 : 1) << "\n";
       const std::string tag = distance_tag(d);
       write_file_atomically(out / ("surface-" + tag + ".csv"), csv.str());
       Json m = Json::object();
@@ -179,6 +198,8 @@ public:
     j["n_facets"] = static_cast<unsigned long>(surface.n_triangles());
     j["self_gravity"] = gravity->describe();
     j["orbital_field"] = field->describe();
+    j["centre_of_mass_body_km"] =
+        std::array<double, 3>{centre[0] / 1e3, centre[1] / 1e3, centre[2] / 1e3};
     j["friction_angle_deg"] = system.material.friction_angle / constants::deg;
     j["d_lift_RM"] = lift.distance ? Json(*lift.distance / R1) : Json();
     j["d_lift_km"] = lift.distance ? Json(*lift.distance / 1e3) : Json();
@@ -207,6 +228,10 @@ public:
 
     print_table(system, analysis, lift, d_strip, d_strip_full, distances_RM, slope_fraction,
                 max_outward, gravity->describe(), gravity_seconds);
+    if (centre.norm() > 0)
+      std::printf("  (tide and rotation about the layered body's centre of mass (%.3f, %.3f, "
+                  "%.3f) km)\n",
+                  centre[0] / 1e3, centre[1] / 1e3, centre[2] / 1e3);
 
     if (!context.has_option("no-plots")) {
       const std::string title = system.body.name + " around " + system.primary.name;
@@ -268,7 +293,7 @@ private:
       std::printf("  %-44s %s\n", "d_lift   (real shape)", lift.explanation().c_str());
     std::printf("  %-44s %10.4f %12.1f\n", "d_strip  (DEEVE, paper Eq. 16)", d_strip / R1,
                 d_strip / 1e3);
-    std::printf("  %-44s %10.4f %12.1f\n", "d_strip  (DEEVE, full balance, paper Eq. 13)",
+    std::printf("  %-44s %10.4f %12.1f\n", "d_strip  (DEEVE, full balance, paper Eq. 12)",
                 d_strip_full / R1, d_strip_full / 1e3);
     std::printf("  lift point (body frame): (%.2f, %.2f, %.2f) km\n\n", lift.point[0] / 1e3,
                 lift.point[1] / 1e3, lift.point[2] / 1e3);

@@ -5,7 +5,9 @@ usage: surface_map.py MESH_TXT FACETS_CSV OUT_PNG TITLE FRICTION_DEG
 
 MESH_TXT: "nv nt", nv lines of vertex coordinates [km] (body frame), nt lines of 0-based
 triangle vertex indices. FACETS_CSV: per facet slope_deg, normal_acceleration_m_s2,
-acceleration_m_s2 (header line).
+acceleration_m_s2 and optionally lift_candidate (0 for the sliver facets left out of the d_lift
+search; header line). The facet of largest a.n among the candidates (the one surface.json
+reports) is marked with a star in the views that see it.
 """
 import sys
 
@@ -53,6 +55,7 @@ def draw(ax, vertices, triangles, values, norm, cmap, view):
     ax.set_xlabel(("-" if flip < 0 else "") + hlabel)
     ax.set_ylabel(vlabel)
     ax.set_title(view[0], fontsize=9)
+    return visible, flip
 
 
 def main():
@@ -62,6 +65,10 @@ def main():
     data = np.genfromtxt(facets_csv, delimiter=",", names=True)
     slope = data["slope_deg"]
     normal = data["normal_acceleration_m_s2"] * 1e3  # mm s^-2
+    names = data.dtype.names
+    candidate = (data["lift_candidate"] > 0.5 if "lift_candidate" in names
+                 else np.ones(len(normal), dtype=bool))
+    best = int(np.nanargmax(np.where(candidate, normal, -np.inf)))
 
     fig, axes = plt.subplots(2, 3, figsize=(14, 8.2), dpi=120, constrained_layout=True)
     slope_norm = mcolors.Normalize(0, max(90.0, float(np.nanmax(slope))))
@@ -72,7 +79,15 @@ def main():
     normal_cmap = plt.get_cmap("RdBu_r")
     for k, view in enumerate(VIEWS):
         draw(axes[0, k], vertices, triangles, slope, slope_norm, slope_cmap, view)
-        draw(axes[1, k], vertices, triangles, normal, normal_norm, normal_cmap, view)
+        visible, flip = draw(axes[1, k], vertices, triangles, normal, normal_norm, normal_cmap,
+                             view)
+        if visible[best]:
+            _, _, (h, _), (v, _), _ = view
+            c = vertices[triangles[best]].mean(axis=0)
+            axes[1, k].plot(flip * c[h], c[v], marker="*", markersize=13, color="gold",
+                            markeredgecolor="black", linestyle="none",
+                            label="max a.n = %.3g mm/s$^2$" % normal[best])
+            axes[1, k].legend(loc="lower right", fontsize=7)
     sm = plt.cm.ScalarMappable(norm=slope_norm, cmap=slope_cmap)
     bar = fig.colorbar(sm, ax=axes[0, :].tolist(), shrink=0.9)
     bar.set_label("slope [deg]")
@@ -83,10 +98,15 @@ def main():
     tri = vertices[triangles]
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     fraction = float(np.sum(area[slope > friction]) / np.sum(area))
+    n_excluded = int(np.count_nonzero(~candidate))
     fig.suptitle("%s\nslope: angle of the net acceleration from the inward normal; a.n > 0 "
-                 "lifts off. Slope > friction angle %.0f deg (red mark) on %.1f %% of the area; "
-                 "max a.n = %.3g mm/s$^2$" % (title, friction, 100 * fraction,
-                                              float(np.nanmax(normal))), fontsize=11)
+                 "lifts off. Slope > friction angle %.0f deg (red mark) on %.1f %% of the area\n"
+                 "max a.n = %.3g mm/s$^2$ at (%.2f, %.2f, %.2f) km (star, where in view%s)"
+                 % ((title, friction, 100 * fraction, normal[best])
+                    + tuple(vertices[triangles[best]].mean(axis=0))
+                    + ("; %d sliver facet(s) not lift candidates" % n_excluded
+                       if n_excluded else "",)),
+                 fontsize=11)
     fig.savefig(out_png)
 
 

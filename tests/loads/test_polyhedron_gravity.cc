@@ -6,6 +6,7 @@
 #include "loads/ellipsoid_gravity.h"
 #include "loads/layered_gravity.h"
 #include "loads/polyhedron_gravity.h"
+#include "mesh/mass_properties.h"
 #include "tests/loads/test_surfaces.h"
 
 #include <gtest/gtest.h>
@@ -81,6 +82,38 @@ TEST(PolyhedronGravity, FarFieldIsPointMass) {
       EXPECT_LT((g[i] - ref).norm() / ref.norm(), 1e-6) << s.source << " point " << i;
       EXPECT_NEAR(phi[i], -G * poly.mass() / r, 1e-6 * G * poly.mass() / r) << s.source;
     }
+  }
+}
+
+TEST(PolyhedronGravity, FarFieldOfAnIrregularBodyIsMacCullagh) {
+  // No symmetry: an off-centre, elongated potato. About its centre of mass c (volume integrals of
+  // mesh/mass_properties.h, independent of the gravity code) the far potential is MacCullagh's
+  //   Phi = -GM/r - G (tr I - 3 u.I.u) / (2 r^3),
+  // remainder O((a/r)^4) ~ 1e-8 at 100 radii; the point mass alone is off by the quadrupole,
+  // O((a/r)^2) ~ 1e-5.
+  const auto s = lt::potato_surface(8e3, 4);
+  const loads::PolyhedronGravity poly(s, rho);
+  const auto mp = mesh::compute_mass_properties(s);
+  EXPECT_NEAR(mp.volume, poly.volume(), 1e-12 * mp.volume);
+  ASSERT_GT(mp.centre_of_mass.norm(), 100.0); // genuinely off the origin
+  const double M = poly.mass(), a = 8e3 * 1.3 * 1.25;
+  const Eigen::Matrix3d I = rho * mp.inertia;
+  for (const Vec3 &u :
+       {Vec3(1, 0, 0), Vec3(0.48, -0.6, 0.64), Vec3(-0.36, 0.0, -0.8).normalized()}) {
+    const double r = 100 * a;
+    const Vec3 x = mp.centre_of_mass + r * u;
+    std::vector<Vec3> g;
+    std::vector<double> phi;
+    poly.evaluate({x}, &g, &phi);
+    const double point = -G * M / r;
+    const double maccullagh = point - G * (I.trace() - 3 * u.dot(I * u)) / (2 * r * r * r);
+    std::cout << "irregular body at 100 radii: |Phi - MacCullagh| / |Phi| = "
+              << std::fabs(phi[0] - maccullagh) / std::fabs(phi[0])
+              << ", |Phi - point mass| / |Phi| = " << std::fabs(phi[0] - point) / std::fabs(phi[0])
+              << "\n";
+    EXPECT_NEAR(phi[0], maccullagh, 1e-7 * std::fabs(point));
+    const Vec3 g_point = -G * M * u / (r * r);
+    EXPECT_LT((g[0] - g_point).norm(), 1e-4 * g_point.norm());
   }
 }
 

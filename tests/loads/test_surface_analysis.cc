@@ -4,6 +4,7 @@
 #include "analytic/shape_integrals.h"
 #include "base/constants.h"
 #include "loads/ellipsoid_gravity.h"
+#include "loads/layered_gravity.h"
 #include "loads/point_mass_tide.h"
 #include "loads/polyhedron_gravity.h"
 #include "loads/surface_analysis.h"
@@ -106,4 +107,88 @@ TEST(SurfaceAnalysis, SlopesAndOutcomes) {
             loads::LiftOff::Outcome::lifted_whole_range);
   EXPECT_EQ(analysis.lift_off(3 * RM, 5 * RM, 1e-4 * RM).outcome,
             loads::LiftOff::Outcome::bound_whole_range);
+}
+
+namespace {
+/// Counts the batched calls and the points evaluated of the self-gravity it wraps.
+class CountingGravity : public loads::SelfGravity {
+public:
+  explicit CountingGravity(const loads::SelfGravity &inner)
+      : inner_(inner) {}
+  std::vector<Vec3> acceleration(const std::vector<Vec3> &points) const override {
+    ++calls;
+    evaluated += points.size();
+    return inner_.acceleration(points);
+  }
+  std::vector<double> potential(const std::vector<Vec3> &points) const override {
+    ++calls;
+    evaluated += points.size();
+    return inner_.potential(points);
+  }
+  double mass() const override { return inner_.mass(); }
+  std::string describe() const override { return inner_.describe(); }
+  mutable std::size_t calls = 0, evaluated = 0;
+
+private:
+  const loads::SelfGravity &inner_;
+};
+} // namespace
+
+TEST(SurfaceAnalysis, SelfGravityIsEvaluatedOnceAndReusedForEveryDistance) {
+  // The distance-independent self-gravity is computed in one batched call at the facet
+  // centroids; the maps at many distances and the whole d_lift root search reuse it.
+  const double R = 11e3;
+  const auto surface = lt::ellipsoid_surface({{R, R, R}}, 3);
+  const loads::PolyhedronGravity poly(surface, rho);
+  const CountingGravity counting(poly);
+  const loads::PointMassTide field(GM1, G * poly.mass());
+  const loads::SurfaceAnalysis analysis(surface, counting, field, 35 * constants::deg);
+  EXPECT_EQ(counting.calls, 1u);
+  EXPECT_EQ(counting.evaluated, surface.n_triangles());
+  for (double d : {1.5, 2.0, 2.5, 3.0})
+    (void)analysis.at(d * RM);
+  const auto lift = analysis.lift_off(1.2 * RM, 4 * RM, 1e-6 * RM);
+  EXPECT_EQ(lift.outcome, loads::LiftOff::Outcome::lifts_at_distance);
+  EXPECT_EQ(counting.calls, 1u);
+  EXPECT_EQ(counting.evaluated, surface.n_triangles());
+}
+
+TEST(SurfaceAnalysis, LayeredSphereLiftsOffAtTheBulkDensityLimit) {
+  // A 11 km sphere of two regions (porous shell 1400 kg/m^3, dense 6 km core 3500 kg/m^3) as the
+  // sum of two closed-form spheres, quadrupole tide + rotation. At the sub-primary facet centroid
+  // (radius r_c just below R, on the x axis) the balance -G M(r_c)/r_c^2 + (3 GM1 + GM2) r_c/d^3
+  // = 0 gives d^3 = (3 GM1 + GM2) r_c^3 / (G M(r_c)), M(r) the mass inside r: the search must
+  // find it to its 1e-6 R_M tolerance. At r_c = R that is (3 rho1/rho_bulk)^(1/3) R1 (1 + 1e-9);
+  // the centroid's depth below the sphere (R - r_c = 2.9e-4 R at 20 480 facets) lowers r^3/M(r)
+  // and moves the root by 1.1e-4 R_M (measured), asserted < 2e-4 R_M. The homogeneous shell
+  // density alone would give a root 0.14 R_M further out.
+  const double R = 11e3, Rc = 6e3, rho_s = 1400, rho_c = 3500;
+  const loads::LayeredGravity body(
+      {std::make_shared<loads::EllipsoidGravity>(std::array<double, 3>{{R, R, R}}, rho_s),
+       std::make_shared<loads::EllipsoidGravity>(std::array<double, 3>{{Rc, Rc, Rc}},
+                                                 rho_c - rho_s)});
+  const double volume = 4.0 / 3 * constants::pi * R * R * R;
+  const double rho_bulk = body.mass() / volume;
+  const double GM2 = G * body.mass();
+  const loads::PointMassTide field(GM1, GM2, loads::TideModel::quadrupole);
+  const auto surface = lt::ellipsoid_surface({{R, R, R}}, 5, true);
+  const loads::SurfaceAnalysis analysis(surface, body, field, 35 * constants::deg);
+  const auto lift = analysis.lift_off(1.2 * RM, 4 * RM, 1e-6 * RM);
+  ASSERT_EQ(lift.outcome, loads::LiftOff::Outcome::lifts_at_distance);
+  EXPECT_GT(lift.point[0], 0.99 * R);
+  EXPECT_NEAR(lift.point[1], 0.0, 1e-9 * R);
+  EXPECT_NEAR(lift.point[2], 0.0, 1e-9 * R);
+  const double rc = lift.point.norm();
+  const double enclosed =
+      4.0 / 3 * constants::pi * (Rc * Rc * Rc * rho_c + (rc * rc * rc - Rc * Rc * Rc) * rho_s);
+  const double at_centroid = std::cbrt((3 * GM1 + GM2) * rc * rc * rc / (G * enclosed));
+  const double bulk = std::cbrt(3 * rho1 / rho_bulk) * RM;
+  const double shell_only = std::cbrt(3 * rho1 / rho_s) * RM;
+  std::cout << "layered sphere (bulk " << rho_bulk << " kg/m^3): d_lift = " << *lift.distance / RM
+            << " R_M; closed form at the centroid (r_c = " << rc / R << " R) " << at_centroid / RM
+            << " R_M; (3 rho1/rho_bulk)^(1/3) R1 = " << bulk / RM << " R_M; shell density alone "
+            << shell_only / RM << " R_M\n";
+  EXPECT_NEAR(*lift.distance, at_centroid, 2e-6 * RM);
+  EXPECT_NEAR(*lift.distance, bulk, 2e-4 * RM);
+  EXPECT_GT(std::fabs(*lift.distance - shell_only), 0.1 * RM);
 }

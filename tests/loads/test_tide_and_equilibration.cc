@@ -65,9 +65,46 @@ TEST(PointMassTide, SynchronousRotationAndModels) {
   const loads::PointMassTide quad(GM1, GM2, loads::TideModel::quadrupole,
                                   loads::RotationModel::none);
   EXPECT_LT((quad.acceleration(x, d) - loads::quadrupole_tide(x, d, GM1)).norm(), 1e-20);
-  // Batched equals single-point.
+  // Batched equals single-point, also through the OrbitalField interface (threaded above 20 000
+  // points).
   const auto batch = field.acceleration(std::vector<Vec3>{x, 2 * x}, d);
   EXPECT_EQ(batch[1], field.acceleration(Vec3(2 * x), d));
+  const loads::OrbitalField &interface = field;
+  std::vector<Vec3> many;
+  for (int i = 0; i < 30000; ++i)
+    many.push_back(Vec3(1e3 * std::sin(i), 2e3 * std::cos(0.7 * i), 1e2 * (i % 97)));
+  const auto all = interface.acceleration(many, d);
+  ASSERT_EQ(all.size(), many.size());
+  for (std::size_t i = 0; i < many.size(); i += 997)
+    EXPECT_EQ(all[i], field.acceleration(many[i], d)) << i;
+}
+
+namespace {
+/// A model with only the single-point call: the interface's default batched loop serves it.
+class UniformField : public loads::OrbitalField {
+public:
+  using loads::OrbitalField::acceleration;
+  Vec3 acceleration(const Vec3 &x, double d) const override { return Vec3(d, x[0], 0); }
+  std::string describe() const override { return "uniform"; }
+};
+} // namespace
+
+TEST(PointMassTide, OffsetFieldRefersToTheCentreOfMass) {
+  const loads::PointMassTide field(GM1, constants::G * 1e16);
+  const Vec3 c(300, -20, 5), x(9e3, 2e3, -1e3);
+  const loads::OffsetOrbitalField offset(field, c);
+  const double d = 2.2 * RM;
+  EXPECT_EQ(offset.acceleration(x, d), field.acceleration(Vec3(x - c), d));
+  EXPECT_EQ(offset.acceleration(std::vector<Vec3>{x, c}, d)[1], Vec3::Zero());
+}
+
+TEST(PointMassTide, OrbitalFieldDefaultBatchLoopsOverPoints) {
+  const UniformField f;
+  const loads::OrbitalField &interface = f;
+  const auto a = interface.acceleration(std::vector<Vec3>{Vec3(1, 2, 3), Vec3(4, 5, 6)}, 7.0);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0], Vec3(7, 1, 0));
+  EXPECT_EQ(a[1], Vec3(7, 4, 0));
 }
 
 namespace {
