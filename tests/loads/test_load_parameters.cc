@@ -5,6 +5,7 @@
 #include "loads/layered_gravity.h"
 #include "loads/load_parameters.h"
 #include "loads/polyhedron_gravity.h"
+#include "tests/loads/concentric_spheres.h"
 #include "tests/loads/test_surfaces.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -132,16 +133,12 @@ TEST(LoadParameters, CoreShapeFileMakesATwoRegionPolyhedralBody) {
   ASSERT_NE(inner, nullptr);
   EXPECT_DOUBLE_EQ(outer->density(), rho_s);
   EXPECT_DOUBLE_EQ(inner->density(), rho_c - rho_s);
-  const double Mc = 4.0 / 3 * constants::pi * Rc * Rc * Rc * rho_c;
-  const double M = Mc + 4.0 / 3 * constants::pi * (R * R * R - Rc * Rc * Rc) * rho_s;
+  const lt::ConcentricSpheres spheres{R, Rc, rho_s, rho_c};
+  const double M = spheres.mass();
   EXPECT_NEAR(gravity->mass(), M, 3e-3 * M);
   for (double r : {2e3, 7e3, 15e3}) {
     const Vec3 x = r * Vec3(0.6, 0, 0.8);
-    const double enclosed = r < Rc ? 4.0 / 3 * constants::pi * r * r * r * rho_c
-                            : r < R
-                                ? Mc + 4.0 / 3 * constants::pi * (r * r * r - Rc * Rc * Rc) * rho_s
-                                : M;
-    const Vec3 ref = -constants::G * enclosed * x / (r * r * r);
+    const Vec3 ref = -constants::G * spheres.mass_within(r) * x / (r * r * r);
     const Vec3 g = gravity->acceleration({x})[0];
     std::cout << "two-region body from a core file: r = " << r / 1e3
               << " km, |g - shell theorem| / |g| = " << (g - ref).norm() / ref.norm() << "\n";

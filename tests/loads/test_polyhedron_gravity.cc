@@ -7,6 +7,7 @@
 #include "loads/layered_gravity.h"
 #include "loads/polyhedron_gravity.h"
 #include "mesh/mass_properties.h"
+#include "tests/loads/concentric_spheres.h"
 #include "tests/loads/test_surfaces.h"
 
 #include <gtest/gtest.h>
@@ -285,20 +286,13 @@ TEST(PolyhedronGravity, RejectsOpenSurfaces) {
 TEST(LayeredGravity, ConcentricSpheresFollowTheShellTheorem) {
   // Core R_c at rho_c inside a shell R at rho_s: outer sphere at rho_s + core at the contrast.
   const double R = 10e3, Rc = 5e3, rho_s = 1500, rho_c = 3000;
-  const loads::LayeredGravity body(
-      {std::make_shared<loads::EllipsoidGravity>(std::array<double, 3>{{R, R, R}}, rho_s),
-       std::make_shared<loads::EllipsoidGravity>(std::array<double, 3>{{Rc, Rc, Rc}},
-                                                 rho_c - rho_s)});
-  const double Mc = 4.0 / 3 * constants::pi * Rc * Rc * Rc * rho_c;
-  const double M = Mc + 4.0 / 3 * constants::pi * (R * R * R - Rc * Rc * Rc) * rho_s;
+  const lt::ConcentricSpheres spheres{R, Rc, rho_s, rho_c};
+  const loads::LayeredGravity body = spheres.gravity();
+  const double M = spheres.mass();
   EXPECT_NEAR(body.mass(), M, 1e-12 * M);
   for (double r : {2e3, 7e3, 15e3}) {
     const Vec3 x = r * Vec3(0.6, 0, 0.8);
-    const double enclosed = r < Rc ? 4.0 / 3 * constants::pi * r * r * r * rho_c
-                            : r < R
-                                ? Mc + 4.0 / 3 * constants::pi * (r * r * r - Rc * Rc * Rc) * rho_s
-                                : M;
-    const Vec3 ref = -G * enclosed * x / (r * r * r);
+    const Vec3 ref = -G * spheres.mass_within(r) * x / (r * r * r);
     EXPECT_LT((body.acceleration({x})[0] - ref).norm(), 1e-12 * ref.norm()) << r;
   }
   // The same body from polyhedral layers: triangulation error only (~1e-3 at 5 120 facets).

@@ -8,6 +8,7 @@
 #include "loads/point_mass_tide.h"
 #include "loads/polyhedron_gravity.h"
 #include "loads/surface_analysis.h"
+#include "tests/loads/concentric_spheres.h"
 #include "tests/loads/test_surfaces.h"
 
 #include <gtest/gtest.h>
@@ -162,11 +163,9 @@ TEST(SurfaceAnalysis, LayeredSphereLiftsOffAtTheBulkDensityLimit) {
   // the centroid's depth below the sphere (R - r_c = 2.9e-4 R at 20 480 facets) lowers r^3/M(r)
   // and moves the root by 1.1e-4 R_M (measured), asserted < 2e-4 R_M. The homogeneous shell
   // density alone would give a root 0.14 R_M further out.
-  const double R = 11e3, Rc = 6e3, rho_s = 1400, rho_c = 3500;
-  const loads::LayeredGravity body(
-      {std::make_shared<loads::EllipsoidGravity>(std::array<double, 3>{{R, R, R}}, rho_s),
-       std::make_shared<loads::EllipsoidGravity>(std::array<double, 3>{{Rc, Rc, Rc}},
-                                                 rho_c - rho_s)});
+  const double R = 11e3, rho_s = 1400;
+  const lt::ConcentricSpheres spheres{R, 6e3, rho_s, 3500};
+  const loads::LayeredGravity body = spheres.gravity();
   const double volume = 4.0 / 3 * constants::pi * R * R * R;
   const double rho_bulk = body.mass() / volume;
   const double GM2 = G * body.mass();
@@ -179,9 +178,8 @@ TEST(SurfaceAnalysis, LayeredSphereLiftsOffAtTheBulkDensityLimit) {
   EXPECT_NEAR(lift.point[1], 0.0, 1e-9 * R);
   EXPECT_NEAR(lift.point[2], 0.0, 1e-9 * R);
   const double rc = lift.point.norm();
-  const double enclosed =
-      4.0 / 3 * constants::pi * (Rc * Rc * Rc * rho_c + (rc * rc * rc - Rc * Rc * Rc) * rho_s);
-  const double at_centroid = std::cbrt((3 * GM1 + GM2) * rc * rc * rc / (G * enclosed));
+  const double at_centroid =
+      std::cbrt((3 * GM1 + GM2) * rc * rc * rc / (G * spheres.mass_within(rc)));
   const double bulk = std::cbrt(3 * rho1 / rho_bulk) * RM;
   const double shell_only = std::cbrt(3 * rho1 / rho_s) * RM;
   std::cout << "layered sphere (bulk " << rho_bulk << " kg/m^3): d_lift = " << *lift.distance / RM

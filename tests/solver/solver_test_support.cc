@@ -4,10 +4,12 @@
 #include "materials/elastic_moduli.h"
 #include "materials/linear_elasticity.h"
 
+#include <deal.II/base/utilities.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -132,6 +134,28 @@ double mohr_coulomb_sphere_limit_pressure(double a, double b, double cohesion, d
 std::shared_ptr<const materials::StressUpdate> elastic_law(double E, double nu) {
   return std::make_shared<materials::LinearElasticity>(
       materials::ElasticModuli::from_youngs_poisson(E, nu));
+}
+
+FieldErrors relative_field_errors(
+    const FreeBodyProblem &problem,
+    const std::function<dealii::SymmetricTensor<2, 3>(const dealii::Point<3> &)> &exact_stress,
+    const std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)> &exact_displacement) {
+  double e2 = 0, s2 = 0;
+  problem.for_each_quadrature_point([&](const QuadraturePointView &p) {
+    const auto exact = exact_stress(p.x);
+    e2 += dealii::Utilities::fixed_power<2>((p.stress - exact).norm()) * p.JxW;
+    s2 += dealii::Utilities::fixed_power<2>(exact.norm()) * p.JxW;
+  });
+  double du = 0, umax = 0;
+  problem.for_each_node([&](const dealii::Point<3> &x, const dealii::Tensor<1, 3> &u) {
+    const auto exact = exact_displacement(x);
+    du = std::max(du, (u - exact).norm());
+    umax = std::max(umax, exact.norm());
+  });
+  FieldErrors errors;
+  errors.stress = std::sqrt(e2 / s2);
+  errors.displacement = du / umax;
+  return errors;
 }
 
 } // namespace roche::solver::test

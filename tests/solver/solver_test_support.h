@@ -8,6 +8,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <functional>
 #include <memory>
 
 namespace dealii {
@@ -60,6 +61,18 @@ dealii::SymmetricTensor<2, 3> lame_sphere_stress(const dealii::Point<3> &x, doub
 /// Limit pressure of the Mohr-Coulomb thick sphere: C cot(phi) ((b/a)^alpha - 1),
 /// alpha = 4 sin(phi) / (1 + sin(phi)); phi -> 0: 4 C ln(b/a) (Tresca).
 double mohr_coulomb_sphere_limit_pressure(double a, double b, double cohesion, double phi);
+
+/// Errors of a solved problem against exact fields: the relative L2 stress error over the
+/// quadrature points, and the largest nodal displacement error relative to the largest exact
+/// displacement.
+struct FieldErrors {
+  double stress = 0;
+  double displacement = 0;
+};
+FieldErrors relative_field_errors(
+    const FreeBodyProblem &problem,
+    const std::function<dealii::SymmetricTensor<2, 3>(const dealii::Point<3> &)> &exact_stress,
+    const std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)> &exact_displacement);
 
 /// Elastic law for tests that must not depend on the materials module's return mapping.
 std::shared_ptr<const materials::StressUpdate> elastic_law(double E, double nu);

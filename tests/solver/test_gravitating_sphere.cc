@@ -38,24 +38,18 @@ SphereErrors solve_sphere(unsigned degree, unsigned refinements) {
                           ellipsoid_projection(R, R, R));
   const SolveResult result = problem.solve(0, 1);
   EXPECT_TRUE(result.converged) << result.failure_reason;
-  double e2 = 0, s2 = 0;
-  problem.for_each_quadrature_point([&](const QuadraturePointView &p) {
-    const auto exact = test::gravitating_sphere_stress(p.x, R, rho, nu);
-    e2 += dealii::Utilities::fixed_power<2>((p.stress - exact).norm()) * p.JxW;
-    s2 += dealii::Utilities::fixed_power<2>(exact.norm()) * p.JxW;
-  });
-  double du = 0, umax = 0;
-  problem.for_each_node([&](const dealii::Point<3> &x, const dealii::Tensor<1, 3> &u) {
-    const auto exact = test::gravitating_sphere_displacement(x, R, rho, E, nu);
-    du = std::max(du, (u - exact).norm());
-    umax = std::max(umax, exact.norm());
-  });
+  const test::FieldErrors field = test::relative_field_errors(
+      problem,
+      [](const dealii::Point<3> &x) { return test::gravitating_sphere_stress(x, R, rho, nu); },
+      [](const dealii::Point<3> &x) {
+        return test::gravitating_sphere_displacement(x, R, rho, E, nu);
+      });
   SphereErrors errors;
   const auto info = problem.info();
   errors.n_dofs = info.n_dofs;
   errors.h = std::cbrt(info.volume / info.n_cells);
-  errors.stress_error = std::sqrt(e2 / s2);
-  errors.displacement_error = du / umax;
+  errors.stress_error = field.stress;
+  errors.displacement_error = field.displacement;
   errors.iterations = result.linear_iterations;
   errors.volume_error = info.volume / (4.0 / 3 * M_PI * R * R * R) - 1;
   return errors;

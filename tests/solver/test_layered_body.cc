@@ -214,26 +214,18 @@ LayeredErrors solve_layered_sphere(unsigned refinements) {
                           ellipsoid_projection(R, R, R));
   const SolveResult result = problem.solve(0, 1);
   EXPECT_TRUE(result.converged) << result.failure_reason;
-  double e2 = 0, s2 = 0;
-  problem.for_each_quadrature_point([&](const QuadraturePointView &p) {
-    const auto exact = s.stress(p.x);
-    e2 += dealii::Utilities::fixed_power<2>((p.stress - exact).norm()) * p.JxW;
-    s2 += dealii::Utilities::fixed_power<2>(exact.norm()) * p.JxW;
-  });
-  double du = 0, umax = 0;
-  problem.for_each_node([&](const dealii::Point<3> &x, const dealii::Tensor<1, 3> &u) {
-    const double r = x.norm();
-    const dealii::Tensor<1, 3> exact =
-        r > 0 ? dealii::Tensor<1, 3>(s.u(r) / r * x) : dealii::Tensor<1, 3>();
-    du = std::max(du, (u - exact).norm());
-    umax = std::max(umax, exact.norm());
-  });
+  const test::FieldErrors field = test::relative_field_errors(
+      problem, [&](const dealii::Point<3> &x) { return s.stress(x); },
+      [&](const dealii::Point<3> &x) {
+        const double r = x.norm();
+        return r > 0 ? dealii::Tensor<1, 3>(s.u(r) / r * x) : dealii::Tensor<1, 3>();
+      });
   LayeredErrors errors;
   const auto info = problem.info();
   errors.n_dofs = info.n_dofs;
   errors.h = std::cbrt(info.volume / info.n_cells);
-  errors.stress_error = std::sqrt(e2 / s2);
-  errors.displacement_error = du / umax;
+  errors.stress_error = field.stress;
+  errors.displacement_error = field.displacement;
   const loads::LayeredDensity exact_density(
       rho_s,
       {{std::make_shared<loads::EllipsoidRegion>(std::array<double, 3>{rc, rc, rc}), rho_c}});
