@@ -3,6 +3,7 @@
 // `roche solve`, so both build exactly the same problem from the same case file.
 #pragma once
 
+#include "app/case_loads.h"
 #include "app/case_system.h"
 #include "loads/load_parameters.h"
 #include "mesh/mesh_parameters.h"
@@ -19,22 +20,6 @@
 #include <mpi.h>
 
 namespace roche::app {
-
-/// The loads of a case's finite-element model, built once from the Loads section (shared by
-/// `roche run` and `roche solve`; `roche sweep` runs those).
-struct CaseLoads {
-  std::shared_ptr<const loads::SelfGravity> self_gravity; ///< layered with a core
-  /// Tide + rotation about the body's centre of mass (loads::centre_of_mass: off the origin for
-  /// a core file of another density, as `roche surface` uses).
-  std::shared_ptr<const loads::OrbitalField> orbital_field;
-  std::shared_ptr<const loads::LayeredDensity> density; ///< null: homogeneous body
-  loads::Vec3 centre_of_mass = loads::Vec3::Zero();     ///< body frame [m]
-  double mass = 0; ///< rho V + (rho_c - rho) V_c [kg], what the mass correction aims at
-};
-
-/// Self-gravity, orbital field (centred on the centre of mass) and density field of the case.
-/// Throws InputError for a core outside the body or a missing core file.
-CaseLoads make_case_loads(const CaseSystem &system, const loads::LoadParameters &parameters);
 
 /// One header line for a layered body: its mass, the density of each region and the centre of
 /// mass offset, closed form and on the elements (`info` of the set-up problem). Empty for a

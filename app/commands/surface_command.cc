@@ -2,6 +2,7 @@
 // (issue 4, design.md §6): where and from which orbital distance loose surface material lifts off
 // or slides, from exact self-gravity + tide + rotation on every surface facet.
 #include "analytic/roche_limits.h"
+#include "app/case_loads.h"
 #include "app/case_parameters.h"
 #include "app/case_system.h"
 #include "app/command.h"
@@ -102,14 +103,13 @@ public:
     const double R1 = system.primary.radius;
     const auto &surface = system.shape.surface;
 
-    const auto gravity = loads::make_self_gravity(system.shape, system.body, load_parameters);
-    const auto field = loads::make_orbital_field(system.primary, gravity->mass(), load_parameters);
-    // Tide and rotation about the true centre of mass (off the origin only for a core file of a
-    // different density, placed off the shape's centroid).
-    const loads::Vec3 centre = loads::centre_of_mass(system.shape, system.body, load_parameters);
-    const loads::OffsetOrbitalField orbital(*field, centre);
+    // Tide and rotation about the true centre of mass (off the origin only for a core of a
+    // different density), as in `roche run`.
+    const CaseLoads case_loads = make_case_loads(system, load_parameters);
+    const loads::Vec3 centre = case_loads.centre_of_mass;
     const auto t_gravity = std::chrono::steady_clock::now();
-    const loads::SurfaceAnalysis analysis(surface, *gravity, orbital,
+    const loads::SurfaceAnalysis analysis(surface, *case_loads.self_gravity,
+                                          *case_loads.orbital_field,
                                           system.material.friction_angle);
     const double gravity_seconds = seconds_since(t_gravity);
 
@@ -196,8 +196,8 @@ public:
     j["body"] = system.body.name;
     j["primary"] = system.primary.name;
     j["n_facets"] = static_cast<unsigned long>(surface.n_triangles());
-    j["self_gravity"] = gravity->describe();
-    j["orbital_field"] = field->describe();
+    j["self_gravity"] = case_loads.self_gravity->describe();
+    j["orbital_field"] = case_loads.orbital_field->describe();
     j["centre_of_mass_body_km"] =
         std::array<double, 3>{centre[0] / 1e3, centre[1] / 1e3, centre[2] / 1e3};
     j["friction_angle_deg"] = system.material.friction_angle / constants::deg;
@@ -227,7 +227,7 @@ public:
     write_file_atomically(out / "surface.json", j.dump());
 
     print_table(system, analysis, lift, d_strip, d_strip_full, distances_RM, slope_fraction,
-                max_outward, gravity->describe(), gravity_seconds);
+                max_outward, case_loads.self_gravity->describe(), gravity_seconds);
     if (centre.norm() > 0)
       std::printf("  (tide and rotation about the layered body's centre of mass (%.3f, %.3f, "
                   "%.3f) km)\n",
