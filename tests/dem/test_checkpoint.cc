@@ -5,6 +5,7 @@
 #include "base/errors.h"
 #include "dem/checkpoint.h"
 #include "dem/rubble_pile.h"
+#include "tests/dem/phobos_test_pile.h"
 
 #include <gtest/gtest.h>
 
@@ -19,18 +20,12 @@
 using namespace roche::dem;
 
 namespace {
-constexpr double RM = 3389.5e3;         // Mars mean radius [m]
-constexpr double mars_GM = 4.282837e13; // [m^3 s^-2]
+constexpr double RM = test_piles::mars_radius;
+using test_piles::mars_GM;
 
 // A ~150-particle Phobos DEEVE, cohesionless, built once per process.
 const RubblePile &small_pile() {
-  static const RubblePile pile = [] {
-    RubblePileSettings s;
-    s.particle_count = 150;
-    s.bulk_density = 1861;
-    s.seed = 3;
-    return build_rubble_pile(PileShape::ellipsoid(12.95e3, 11.30e3, 9.16e3), s);
-  }();
+  static const RubblePile pile = test_piles::phobos_deeve_pile(150, 3);
   return pile;
 }
 

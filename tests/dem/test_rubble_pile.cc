@@ -1,6 +1,7 @@
 // Rubble-pile construction and a small stripping run (the paper's protocol, Sect. 3.1).
 #include "dem/orbit_protocol.h"
 #include "dem/rubble_pile.h"
+#include "tests/dem/phobos_test_pile.h"
 
 #include <gtest/gtest.h>
 
@@ -10,19 +11,13 @@
 using namespace roche::dem;
 
 namespace {
-constexpr double RM = 3389.5e3;         // Mars mean radius [m]
-constexpr double mars_GM = 4.282837e13; // [m^3 s^-2]
+constexpr double RM = test_piles::mars_radius;
+using test_piles::mars_GM;
 
 // A ~250-particle Phobos DEEVE (12.95 x 11.30 x 9.16 km, 1861 kg/m^3), cohesionless, built once.
 const RubblePile &small_pile() {
-  static const RubblePile pile = [] {
-    RubblePileSettings s;
-    s.particle_count = 250;
-    s.bulk_density = 1861;
-    s.seed = 42;
-    s.log = [](const std::string &m) { std::printf("[dem]   %s\n", m.c_str()); };
-    return build_rubble_pile(PileShape::ellipsoid(12.95e3, 11.30e3, 9.16e3), s);
-  }();
+  static const RubblePile pile = test_piles::phobos_deeve_pile(
+      250, 42, [](const std::string &m) { std::printf("[dem]   %s\n", m.c_str()); });
   return pile;
 }
 } // namespace
