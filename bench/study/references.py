@@ -4,7 +4,8 @@
     §7.1): one elastic solve per configuration (bench/solver/bench_gravitating_sphere, the mesh
     and closed form of tests/solver/test_gravitating_sphere.cc). Error: relative L2 stress error.
 (b) The cohesionless Phobos DEEVE (cases/phobos-ellipsoid): all points reach the cone together,
-    so Holsapple's volume-averaged d_disrupt is the exact collapse distance (design.md §9). One
+    so Holsapple's volume-averaged d_disrupt is the exact collapse distance
+    (docs/theory.md#limit-analysis-bracket). One
     `roche run` per configuration. Error: |midpoint of the collapse bracket - d_disrupt| /
     d_disrupt.
 
@@ -315,7 +316,8 @@ def run(ctx, shared):
           f"`{DEEVE_CASE}` (C = 0, φ = 35°, associated, outer cone), full `roche run` from "
           "2.76 R_M. The reference is Holsapple's volume-averaged distance "
           + (f"d_disrupt = {d_disrupt:.5f} R_M" if d_disrupt else "d_disrupt")
-          + ", exact if every point reaches the cone together (design.md §9). Settings "
+          + ", exact if every point reaches the cone together "
+          "([theory.md](theory.md#limit-analysis-bracket)). Settings "
           "besides the mesh and solver: "
           f"`Orbit/Collapse tolerance (primary radii) = {REFERENCE_COLLAPSE_TOLERANCE}` (the "
           "error uses the bracket midpoint) and `Orbit/Compliance divergence factor = "

@@ -3,8 +3,8 @@
 usage: check_mesh_report.py <mesh-report.json>
 
 Asserts the keys the issue names and what the numbers must be for Phobos at the case's 2 km:
-shape volume within 1 % of 5750 km^3, DEEVE within 2 % of (12.95, 11.30, 9.16) km (design.md
-section 8), no inverted cell, the mesh within 5 % of the shape's volume, the density factor
+shape volume within 1 % of 5750 km^3, DEEVE within 2 % of (12.95, 11.30, 9.16) km
+(docs/theory.md#data-and-constants), no inverted cell, the mesh within 5 % of the shape's volume, the density factor
 making up the volume exactly (to 1e-9), and a proper rotation into the body frame.
 """
 import json
