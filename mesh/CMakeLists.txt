@@ -1,7 +1,16 @@
 # roche_mesh: shape readers and validation, exact mass properties, the body frame, gmsh
 # tetrahedral meshing, mesh quality and geometry accuracy, the deal.II triangulation.
 # Only dealii_triangulation.cc includes deal.II grid headers (compile time); shape_parameters.cc and
-# mesh_parameters.cc need the ParameterHandler.
+# mesh_parameters.cc need the ParameterHandler. Only surface_checks.cc includes CGAL (header-only,
+# slow to compile): it is an object library of its own, so CGAL's compile flags (-frounding-math)
+# apply to it alone; roche_mesh takes its object code and CGAL's link libraries (GMP, MPFR).
+find_package(CGAL 5.5 REQUIRED)
+add_library(roche_mesh_cgal OBJECT surface_checks.cc)
+target_link_libraries(roche_mesh_cgal PRIVATE CGAL::CGAL roche_base Eigen3::Eigen)
+# deal.II's flags set the optimisation of the other targets; this one has none of deal.II.
+target_compile_options(roche_mesh_cgal PRIVATE -O2 -Wall -Wextra)
+target_compile_definitions(roche_mesh_cgal PRIVATE NDEBUG)
+
 add_library(roche_mesh STATIC
   triangle_surface.cc
   shape_parameters.cc
@@ -12,7 +21,6 @@ add_library(roche_mesh STATIC
   vertex_facet_reader.cc
   shape_reader.cc
   surface_validation.cc
-  surface_self_intersection.cc
   mass_properties.cc
   analytic_shapes.cc
   body_shape.cc
@@ -26,6 +34,7 @@ add_library(roche_mesh STATIC
   msh_writer.cc
   mesh_cache.cc
   dealii_triangulation.cc)
-target_link_libraries(roche_mesh PUBLIC roche_base Eigen3::Eigen PRIVATE ZLIB::ZLIB roche_gmsh OpenMP::OpenMP_CXX)
+target_link_libraries(roche_mesh PUBLIC roche_base Eigen3::Eigen PRIVATE ZLIB::ZLIB roche_gmsh OpenMP::OpenMP_CXX
+                                  roche_mesh_cgal)
 target_compile_options(roche_mesh PRIVATE -Wall -Wextra)
 roche_use_dealii(roche_mesh)

@@ -1,13 +1,14 @@
 #include "mesh/surface_validation.h"
 
 #include "base/errors.h"
-#include "mesh/surface_self_intersection.h"
+#include "mesh/surface_checks.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace roche::mesh {
@@ -281,34 +282,27 @@ TriangleSurface validate_surface(const RawSurface &raw, double metres_per_unit,
   report.euler_characteristic =
       static_cast<int>(n_vertices) - static_cast<int>(n_edges) + static_cast<int>(faces.size());
 
-  // 7. Outward orientation: positive enclosed volume.
+  // 7. Enclosed volume and outward orientation, with exact predicates (CGAL, surface_checks.h).
   TriangleSurface surface;
   surface.source = name;
   surface.vertices.resize(n_vertices);
-  Vec3 centre = Vec3::Zero();
-  for (std::size_t v = 0; v < n_vertices; ++v)
-    centre += raw.vertices[original[v]];
-  centre /= static_cast<double>(n_vertices);
   for (std::size_t v = 0; v < n_vertices; ++v)
     surface.vertices[v] = raw.vertices[original[v]];
-  double six_volume = 0;
-  for (const auto &t : faces) {
-    const Vec3 a = surface.vertices[t[0]] - centre, b = surface.vertices[t[1]] - centre,
-               c = surface.vertices[t[2]] - centre;
-    six_volume += a.dot(b.cross(c));
-  }
-  if (!(std::abs(six_volume) / 6 > 1e-12 * diagonal * diagonal * diagonal))
-    throw InputError(name + ": the surface encloses no volume");
   surface.triangles.resize(faces.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const auto &t = faces[f];
-    surface.triangles[f] =
-        six_volume > 0 ? std::array<unsigned, 3>{unsigned(t[0]), unsigned(t[1]), unsigned(t[2])}
-                       : std::array<unsigned, 3>{unsigned(t[0]), unsigned(t[2]), unsigned(t[1])};
-  }
-  report.orientation_flipped = six_volume < 0;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    surface.triangles[f] = {unsigned(faces[f][0]), unsigned(faces[f][1]), unsigned(faces[f][2])};
+  const SurfaceGeometry geometry = surface_geometry(surface);
+  if (!geometry.closed) // steps 4-6 name the open edge first
+    throw std::logic_error(name + ": surface checks: the surface is open after its edges passed");
+  if (!(std::abs(geometry.volume) > 1e-12 * diagonal * diagonal * diagonal))
+    throw InputError(name + ": the surface encloses no volume");
+  report.orientation_flipped = !geometry.outward_oriented;
+  if (report.orientation_flipped)
+    for (auto &t : surface.triangles)
+      std::swap(t[1], t[2]);
 
-  // 8. No self-intersections (the surface is closed, manifold and oriented by now).
+  // 8. No self-intersections (the surface is closed, manifold and oriented by now): exact
+  // predicates, the tolerance for faces in one plane and folds (surface_checks.h).
   {
     const auto crossings =
         find_self_intersections(surface, options.self_intersection_tolerance_relative * diagonal);

@@ -15,9 +15,10 @@ struct ValidationOptions {
   double merge_tolerance_relative = 1e-9;
   /// Faces with area below this fraction of the squared bounding-box diagonal are degenerate.
   double degenerate_area_relative = 1e-14;
-  /// Faces that share no vertex and come closer than this fraction of the bounding-box diagonal
-  /// intersect; so do faces sharing a vertex that meet this far from it, and faces sharing an
-  /// edge whose apexes lie this close to each other's plane on the same side (folded).
+  /// Self-intersections are decided with exact predicates; this fraction of the bounding-box
+  /// diagonal is the tolerance for the two cases rounding leaves undecidable: faces lying in
+  /// one plane to within it overlap if they do in that plane, and faces sharing an edge whose
+  /// apexes lie this close to each other's plane on the same side are folded onto each other.
   double self_intersection_tolerance_relative = 1e-9;
 };
 
@@ -41,6 +42,7 @@ struct ValidationReport {
 /// orientation, several disconnected parts, zero enclosed volume, self-intersections (faces
 /// crossing or touching other than along their shared vertices and edges, checked once the
 /// surface is known to be closed, manifold and consistently oriented; the first pair is named).
+/// Volume, orientation and self-intersections use exact predicates (CGAL, surface_checks.h).
 /// Repairs and reports:
 /// duplicate vertices (merged), unused vertices (dropped), a globally inward orientation
 /// (flipped).

@@ -9,7 +9,7 @@
 #include "mesh/gmsh_mesher.h"
 #include "mesh/mesh_quality.h"
 #include "mesh/shape_reader.h"
-#include "mesh/surface_self_intersection.h"
+#include "mesh/surface_checks.h"
 #include "mesh/surface_validation.h"
 
 #include <algorithm>

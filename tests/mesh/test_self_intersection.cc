@@ -1,13 +1,14 @@
-// Self-intersection detection: the three pair tests on hand-made configurations (crossing,
-// disjoint, touching at a shared vertex only, coplanar overlapping and disjoint, folds), the
-// whole-surface search on valid closed surfaces (icosphere, ellipsoid, a non-convex star-shaped
-// body, the 31 158-face Phobos model: no false positive) and on a closed surface with a vertex
-// pushed through the far side (found, the right faces named), and a randomized comparison of
-// triangles_intersect() with two independent brute-force references.
+// Self-intersection detection (CGAL's exact predicates, mesh/surface_checks.h): pairs of faces on
+// hand-made configurations, each searched as a two-face surface (crossing, disjoint, touching at
+// a shared vertex only, coplanar overlapping and disjoint, folds), the whole-surface search on
+// valid closed surfaces (icosphere, ellipsoid, a non-convex star-shaped body, the 31 158-face
+// Phobos model: no false positive) and on a closed surface with a vertex pushed through the far
+// side (found, the right faces named), a randomized comparison of the pair search with two
+// independent brute-force references, and the exact volume and orientation of closed surfaces.
 #include "base/errors.h"
 #include "mesh/analytic_shapes.h"
 #include "mesh/shape_reader.h"
-#include "mesh/surface_self_intersection.h"
+#include "mesh/surface_checks.h"
 #include "mesh/surface_validation.h"
 
 #include <Eigen/Geometry>
@@ -29,8 +30,11 @@ namespace {
 
 const std::filesystem::path data_dir = std::filesystem::path(ROCHE_SOURCE_DIR) / "tests/mesh/data";
 
-// Pair tests on unit-size triangles: contact closer than 1e-9 counts.
+// Pair tests on unit-size triangles: faces within 1e-9 of one plane are coplanar, neighbours
+// folded to within 1e-9 fold.
 constexpr double tol = 1e-9;
+
+using Triangle = std::array<Vec3, 3>;
 
 Triangle tri(const Vec3 &a, const Vec3 &b, const Vec3 &c) {
   return {a, b, c};
@@ -38,6 +42,40 @@ Triangle tri(const Vec3 &a, const Vec3 &b, const Vec3 &c) {
 
 // The unit right triangle in z = 0.
 const Triangle base = tri({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+
+/// Do faces p and q (no shared vertex) meet? The two-face surface searched as a whole surface is;
+/// `at`: the point reported.
+bool pair_intersects(const Triangle &p, const Triangle &q, double tolerance, Vec3 *at = nullptr) {
+  TriangleSurface s;
+  s.vertices = {p[0], p[1], p[2], q[0], q[1], q[2]};
+  s.triangles = {{0, 1, 2}, {3, 4, 5}};
+  const auto found = find_self_intersections(s, tolerance);
+  if (found.empty())
+    return false;
+  EXPECT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].kind, SelfIntersection::Kind::crossing);
+  if (at)
+    *at = found[0].point;
+  return true;
+}
+
+/// Faces p and q share their first vertex, p[0] == q[0] (one vertex of the two-face surface):
+/// do they meet anywhere else?
+bool pair_crosses_beyond_shared_vertex(const Triangle &p, const Triangle &q, double tolerance,
+                                       Vec3 *at = nullptr) {
+  TriangleSurface s;
+  s.vertices = {p[0], p[1], p[2], q[1], q[2]};
+  s.triangles = {{0, 1, 2}, {0, 3, 4}};
+  const auto found = find_self_intersections(s, tolerance);
+  if (found.empty())
+    return false;
+  EXPECT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].kind, SelfIntersection::Kind::at_shared_vertex);
+  EXPECT_EQ(found[0].shared[0], 0u);
+  if (at)
+    *at = found[0].point;
+  return true;
+}
 
 // ---- Brute-force references (independent of the tested interval-overlap / 2-D code) ----------
 
@@ -145,39 +183,40 @@ TEST(SelfIntersection, CrossingTrianglesIntersect) {
   Vec3 at;
   // A vertical triangle in the plane y = 0.25 cutting through the base: on the common line the
   // base spans x in [0, 0.75] and the other [0.2, 2): overlap [0.2, 0.75].
-  EXPECT_TRUE(
-      triangles_intersect(base, tri({0.2, 0.25, -1}, {0.2, 0.25, 1}, {2, 0.25, 0}), tol, &at));
+  EXPECT_TRUE(pair_intersects(base, tri({0.2, 0.25, -1}, {0.2, 0.25, 1}, {2, 0.25, 0}), tol, &at));
   EXPECT_NEAR(at[1], 0.25, 1e-12);
   EXPECT_NEAR(at[2], 0, 1e-12);
   EXPECT_GE(at[0], 0.2 - 1e-12);
   EXPECT_LE(at[0], 0.75 + 1e-12);
   // One edge piercing the interior (no vertex of either inside the other).
-  EXPECT_TRUE(triangles_intersect(base, tri({0.3, 0.3, -1}, {0.3, 0.3, 1}, {-1, -1, 0.5}), tol));
+  EXPECT_TRUE(pair_intersects(base, tri({0.3, 0.3, -1}, {0.3, 0.3, 1}, {-1, -1, 0.5}), tol));
   // Two links of a chain: each triangle pierces the other through one edge.
-  EXPECT_TRUE(triangles_intersect(tri({-1, 0, 0}, {1, 0, 0}, {0, 2, 0}),
-                                  tri({0, 1, -1}, {0, 1, 1}, {0, -1, 0}), tol, &at));
+  EXPECT_TRUE(pair_intersects(tri({-1, 0, 0}, {1, 0, 0}, {0, 2, 0}),
+                              tri({0, 1, -1}, {0, 1, 1}, {0, -1, 0}), tol, &at));
   EXPECT_NEAR(at[0], 0, 1e-12);
   // A vertex touching the interior, and an edge lying across the interior: contact counts.
-  EXPECT_TRUE(triangles_intersect(base, tri({0.2, 0.2, 0}, {0.2, 0.2, 1}, {0.5, 0.1, 1}), tol));
-  EXPECT_TRUE(triangles_intersect(base, tri({-1, 0.3, 0}, {2, 0.3, 0}, {0.5, 0.3, 1}), tol));
-  // Within the tolerance of touching: 0.1 tol above the base counts, 10 tol does not.
-  EXPECT_TRUE(
-      triangles_intersect(base, tri({0.2, 0.2, 0.1 * tol}, {0.2, 0.2, 1}, {0.5, 0.1, 1}), tol));
+  EXPECT_TRUE(pair_intersects(base, tri({0.2, 0.2, 0}, {0.2, 0.2, 1}, {0.5, 0.1, 1}), tol));
+  EXPECT_TRUE(pair_intersects(base, tri({-1, 0.3, 0}, {2, 0.3, 0}, {0.5, 0.3, 1}), tol));
+  // Exact predicates: touching is decided exactly, the tolerance is for coplanar faces only. A
+  // vertex on the base (above) meets it; 0.1 tol and 10 tol above the base are gaps.
   EXPECT_FALSE(
-      triangles_intersect(base, tri({0.2, 0.2, 10 * tol}, {0.2, 0.2, 1}, {0.5, 0.1, 1}), tol));
+      pair_intersects(base, tri({0.2, 0.2, 0.1 * tol}, {0.2, 0.2, 1}, {0.5, 0.1, 1}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({0.2, 0.2, 10 * tol}, {0.2, 0.2, 1}, {0.5, 0.1, 1}), tol));
+  // The same near-touching face lying in the base's plane (to within 0.1 tol) overlaps it.
+  EXPECT_TRUE(pair_intersects(
+      base, tri({0.2, 0.2, 0.1 * tol}, {0.6, 0.2, 0.1 * tol}, {0.2, 0.6, 0.1 * tol}), tol));
 }
 
 TEST(SelfIntersection, DisjointTrianglesDoNotIntersect) {
   // Parallel, 0.1 above.
-  EXPECT_FALSE(triangles_intersect(base, tri({0, 0, 0.1}, {1, 0, 0.1}, {0, 1, 0.1}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({0, 0, 0.1}, {1, 0, 0.1}, {0, 1, 0.1}), tol));
   // Each crosses the other's plane, but the sections are apart on the common line: the base
   // spans x in [0, 0.75] at y = 0.25, the other [0.9, 2).
-  EXPECT_FALSE(triangles_intersect(base, tri({0.9, 0.25, -1}, {0.9, 0.25, 1}, {2, 0.25, 0}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({0.9, 0.25, -1}, {0.9, 0.25, 1}, {2, 0.25, 0}), tol));
   // Crossing the base's plane outside the base, over its hypotenuse.
-  EXPECT_FALSE(triangles_intersect(base, tri({0.6, 0.6, -1}, {0.6, 0.6, 1}, {2, 2, 0}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({0.6, 0.6, -1}, {0.6, 0.6, 1}, {2, 2, 0}), tol));
   // Overlapping bounding boxes, no contact.
-  EXPECT_FALSE(
-      triangles_intersect(base, tri({0.9, 0.9, -0.5}, {0.9, 0.9, 0.5}, {0.3, 0.9, 0.5}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({0.9, 0.9, -0.5}, {0.9, 0.9, 0.5}, {0.3, 0.9, 0.5}), tol));
 }
 
 TEST(SelfIntersection, CoplanarOverlappingTrianglesIntersect) {
@@ -185,13 +224,12 @@ TEST(SelfIntersection, CoplanarOverlappingTrianglesIntersect) {
   // Star of David: no vertex of either inside the other, six edge crossings.
   const Triangle up = tri({0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0});
   const Triangle down = tri({0, 0.6, 0}, {0.5, -0.3, 0}, {1, 0.6, 0});
-  EXPECT_TRUE(triangles_intersect(up, down, tol, &at));
+  EXPECT_TRUE(pair_intersects(up, down, tol, &at));
   EXPECT_NEAR(at[2], 0, 1e-15);
   // One inside the other; edges overlapping along a segment; a vertex on an edge.
-  EXPECT_TRUE(
-      triangles_intersect(base, tri({0.1, 0.1, 0}, {0.3, 0.1, 0}, {0.1, 0.3, 0}), tol, &at));
-  EXPECT_TRUE(triangles_intersect(base, tri({0.2, 0, 0}, {0.8, 0, 0}, {0.5, -1, 0}), tol));
-  EXPECT_TRUE(triangles_intersect(base, tri({0.5, 0, 0}, {1, -1, 0}, {0, -1, 0}), tol));
+  EXPECT_TRUE(pair_intersects(base, tri({0.1, 0.1, 0}, {0.3, 0.1, 0}, {0.1, 0.3, 0}), tol, &at));
+  EXPECT_TRUE(pair_intersects(base, tri({0.2, 0, 0}, {0.8, 0, 0}, {0.5, -1, 0}), tol));
+  EXPECT_TRUE(pair_intersects(base, tri({0.5, 0, 0}, {1, -1, 0}, {0, -1, 0}), tol));
   // Coplanar to rounding after a rotation and a shift.
   std::mt19937 rng(7);
   const Eigen::Matrix3d r = random_rotation(rng);
@@ -199,17 +237,17 @@ TEST(SelfIntersection, CoplanarOverlappingTrianglesIntersect) {
   auto moved = [&](const Triangle &t) {
     return tri(r * t[0] + shift, r * t[1] + shift, r * t[2] + shift);
   };
-  EXPECT_TRUE(triangles_intersect(moved(up), moved(down), tol));
+  EXPECT_TRUE(pair_intersects(moved(up), moved(down), tol));
 }
 
 TEST(SelfIntersection, CoplanarDisjointTrianglesDoNotIntersect) {
   // Beyond the hypotenuse x + y = 1 (the nearest vertex has x + y = 1.2), boxes overlapping.
-  EXPECT_FALSE(triangles_intersect(base, tri({0.6, 0.6, 0}, {1.5, 0.6, 0}, {0.6, 1.5, 0}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({0.6, 0.6, 0}, {1.5, 0.6, 0}, {0.6, 1.5, 0}), tol));
   // Beside the base, 1e-6 apart.
-  EXPECT_FALSE(triangles_intersect(base, tri({-1e-6, 0, 0}, {-1e-6, 1, 0}, {-1, 0.5, 0}), tol));
+  EXPECT_FALSE(pair_intersects(base, tri({-1e-6, 0, 0}, {-1e-6, 1, 0}, {-1, 0.5, 0}), tol));
   std::mt19937 rng(11);
   const Eigen::Matrix3d r = random_rotation(rng);
-  EXPECT_FALSE(triangles_intersect(
+  EXPECT_FALSE(pair_intersects(
       tri(r * base[0], r * base[1], r * base[2]),
       tri(r * Vec3(0.6, 0.6, 0), r * Vec3(1.5, 0.6, 0), r * Vec3(0.6, 1.5, 0)), tol));
 }
@@ -220,25 +258,25 @@ TEST(SelfIntersection, TouchingAtASharedVertexOnlyIsValid) {
   const Vec3 o(0, 0, 0);
   // Cube corner: faces of different sides meeting only at the corner (one edge of the second
   // lies in the first's plane).
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, {1, 0, 0}, {1, 1, 0}),
-                                                    tri(o, {0, 1, 1}, {0, 0, 1}), tol));
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, {1, 0, 0}, {1, 1, 0}),
-                                                    tri(o, {1, 0, 1}, {0, 0, 1}), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, {1, 0, 0}, {1, 1, 0}),
+                                                 tri(o, {0, 1, 1}, {0, 0, 1}), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, {1, 0, 0}, {1, 1, 0}),
+                                                 tri(o, {1, 0, 1}, {0, 0, 1}), tol));
   // Flat fan: wedges [0, 60] and [120, 180] degrees of one plane.
   auto at_angle = [](double degrees) {
     return Vec3(std::cos(degrees * M_PI / 180), std::sin(degrees * M_PI / 180), 0);
   };
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
-                                                    tri(o, at_angle(120), at_angle(180)), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
+                                                 tri(o, at_angle(120), at_angle(180)), tol));
   // Wedges touching along a ray only in opposite directions (a straight line through o).
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
-                                                    tri(o, at_angle(180), at_angle(240)), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
+                                                 tri(o, at_angle(180), at_angle(240)), tol));
   // Saddle: opposite faces of a monkey-saddle-like fan, one up, one down.
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, {1, 0, 0.5}, {0, 1, -0.5}),
-                                                    tri(o, {-1, 0, 0.5}, {0, -1, -0.5}), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, {1, 0, 0.5}, {0, 1, -0.5}),
+                                                 tri(o, {-1, 0, 0.5}, {0, -1, -0.5}), tol));
   // Non-adjacent faces of a sharp cone (spike) at o.
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, {0.1, 0, -1}, {0, 0.1, -1}),
-                                                    tri(o, {-0.1, 0, -1}, {0, -0.1, -1}), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, {0.1, 0, -1}, {0, 0.1, -1}),
+                                                 tri(o, {-0.1, 0, -1}, {0, -0.1, -1}), tol));
 }
 
 TEST(SelfIntersection, CrossingThroughASharedVertexIsFound) {
@@ -246,25 +284,25 @@ TEST(SelfIntersection, CrossingThroughASharedVertexIsFound) {
   Vec3 at;
   // The second's plane x = y cuts the base along o-(0.5, 0.5, 0); the second meets z = 0 along
   // o-(1, 1, 0): they overlap on o-(0.5, 0.5, 0).
-  EXPECT_TRUE(triangles_cross_beyond_shared_vertex(tri(o, {1, 0, 0}, {0, 1, 0}),
-                                                   tri(o, {1, 1, 1}, {1, 1, -1}), tol, &at));
+  EXPECT_TRUE(pair_crosses_beyond_shared_vertex(tri(o, {1, 0, 0}, {0, 1, 0}),
+                                                tri(o, {1, 1, 1}, {1, 1, -1}), tol, &at));
   EXPECT_NEAR(at[0], at[1], 1e-12);
   EXPECT_GT(at[0], 0.1);
   EXPECT_LT(at[0], 0.5);
   // Same planes, the second turned the other way: it meets z = 0 along o-(-1, -1, 0), apart.
-  EXPECT_FALSE(triangles_cross_beyond_shared_vertex(tri(o, {1, 0, 0}, {0, 1, 0}),
-                                                    tri(o, {-1, -1, 1}, {-1, -1, -1}), tol));
+  EXPECT_FALSE(pair_crosses_beyond_shared_vertex(tri(o, {1, 0, 0}, {0, 1, 0}),
+                                                 tri(o, {-1, -1, 1}, {-1, -1, -1}), tol));
   // Coplanar overlapping wedges [0, 60] and [30, 90] degrees, and one wedge inside the other.
   auto at_angle = [](double degrees, double r = 1) {
     return Vec3(r * std::cos(degrees * M_PI / 180), r * std::sin(degrees * M_PI / 180), 0);
   };
-  EXPECT_TRUE(triangles_cross_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
-                                                   tri(o, at_angle(30), at_angle(90)), tol));
-  EXPECT_TRUE(triangles_cross_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
-                                                   tri(o, at_angle(20, 3), at_angle(40, 3)), tol));
+  EXPECT_TRUE(pair_crosses_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
+                                                tri(o, at_angle(30), at_angle(90)), tol));
+  EXPECT_TRUE(pair_crosses_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
+                                                tri(o, at_angle(20, 3), at_angle(40, 3)), tol));
   // Edges along the same ray from o (overlapping along it).
-  EXPECT_TRUE(triangles_cross_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
-                                                   tri(o, at_angle(300), at_angle(0, 2)), tol));
+  EXPECT_TRUE(pair_crosses_beyond_shared_vertex(tri(o, at_angle(0), at_angle(60)),
+                                                tri(o, at_angle(300), at_angle(0, 2)), tol));
 }
 
 // ---- Pairs sharing an edge ---------------------------------------------------------------------
@@ -477,9 +515,9 @@ TEST(SelfIntersection, RandomPairsAgreeWithBruteForce) {
       continue;
     }
     const bool reference = gap < 0;
-    const bool tested = triangles_intersect(p, q, 1e-12);
+    const bool tested = pair_intersects(p, q, 1e-12);
     ASSERT_EQ(tested, reference) << "trial " << trial << " gap " << gap;
-    ASSERT_EQ(triangles_intersect(q, p, 1e-12), reference) << "trial " << trial << " swapped";
+    ASSERT_EQ(pair_intersects(q, p, 1e-12), reference) << "trial " << trial << " swapped";
     if (!coplanar) {
       ++n_generic;
       const int edges = edges_hit(p, q);
@@ -547,9 +585,9 @@ TEST(SelfIntersection, RandomSharedVertexPairsAgreeWithBruteForce) {
       ++n_skipped;
       continue;
     }
-    ASSERT_EQ(triangles_cross_beyond_shared_vertex(p, q, 1e-12), fine)
+    ASSERT_EQ(pair_crosses_beyond_shared_vertex(p, q, 1e-12), fine)
         << "trial " << trial << " gap " << gap_fine;
-    ASSERT_EQ(triangles_cross_beyond_shared_vertex(q, p, 1e-12), fine) << "trial " << trial;
+    ASSERT_EQ(pair_crosses_beyond_shared_vertex(q, p, 1e-12), fine) << "trial " << trial;
     ++n_checked;
     n_meet += fine;
   }
@@ -559,4 +597,55 @@ TEST(SelfIntersection, RandomSharedVertexPairsAgreeWithBruteForce) {
   EXPECT_GT(n_meet, 1000);
   EXPECT_GT(n_checked - n_meet, 1000);
   EXPECT_LT(n_skipped, 200);
+}
+
+// ---- Closedness, volume and orientation (surface_geometry) ------------------------------------
+
+TEST(SurfaceGeometry, VolumeAndOrientationOfClosedSurfaces) {
+  // The level-5 icosphere (unit circumradius) is inscribed in the unit sphere: its volume is
+  // below 4 pi/3 by the sagitta of its ~0.03-rad faces, under 0.1 %.
+  const double sphere = 4 * M_PI / 3;
+  const TriangleSurface s = icosphere(5);
+  const SurfaceGeometry g = surface_geometry(s);
+  EXPECT_TRUE(g.closed);
+  EXPECT_TRUE(g.outward_oriented);
+  EXPECT_LT(g.volume, sphere);
+  EXPECT_GT(g.volume, (1 - 1e-3) * sphere);
+  // The ellipsoid surface is the icosphere scaled by the semi-axes: volume times a b c.
+  const TriangleSurface e = ellipsoid_surface({13e3, 11e3, 9e3}, 5);
+  EXPECT_NEAR(surface_geometry(e).volume, g.volume * 13e3 * 11e3 * 9e3, 1e-12 * 13e3 * 11e3 * 9e3);
+  // Inside out (every face turned round): the same volume negative, not outward.
+  TriangleSurface inverted = s;
+  for (auto &t : inverted.triangles)
+    std::swap(t[1], t[2]);
+  const SurfaceGeometry gi = surface_geometry(inverted);
+  EXPECT_TRUE(gi.closed);
+  EXPECT_FALSE(gi.outward_oriented);
+  EXPECT_NEAR(gi.volume, -g.volume, 1e-12);
+  // A 10-unit cube far from the origin: volume 1000 exactly representable.
+  const std::string cube = "v 100 0 0\nv 110 0 0\nv 110 10 0\nv 100 10 0\n"
+                           "v 100 0 10\nv 110 0 10\nv 110 10 10\nv 100 10 10\n"
+                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const TriangleSurface c = validate_surface(parse_obj(cube, "cube.obj"), 1.0);
+  EXPECT_NEAR(surface_geometry(c).volume, 1000, 1e-9);
+  // One face taken away: open, and no volume is claimed.
+  TriangleSurface open = s;
+  open.triangles.pop_back();
+  const SurfaceGeometry go = surface_geometry(open);
+  EXPECT_FALSE(go.closed);
+  EXPECT_EQ(go.volume, 0);
+}
+
+TEST(SurfaceGeometry, InsideOutFileIsFlipped) {
+  // The unit icosphere written with every face turned round: validation flips it back and says
+  // so; the volume through the exact checks is then positive.
+  TriangleSurface inverted = icosphere(2);
+  for (auto &t : inverted.triangles)
+    std::swap(t[1], t[2]);
+  ValidationReport report;
+  const TriangleSurface s =
+      validate_surface(parse_obj(obj_of(inverted), "inside_out.obj"), 1.0, &report);
+  EXPECT_TRUE(report.orientation_flipped);
+  EXPECT_GT(surface_geometry(s).volume, 0);
+  EXPECT_TRUE(surface_geometry(s).outward_oriented);
 }
