@@ -158,7 +158,11 @@ public:
   SelfIntersectionSearch(const TriangleSurface &surface, double tolerance)
       : x_(surface.vertices)
       , faces_(surface.triangles)
-      , tolerance_(tolerance) {}
+      , tolerance_(tolerance) {
+    normals_.reserve(faces_.size());
+    for (const auto &t : faces_)
+      normals_.push_back(unit_normal(x_[t[0]], x_[t[1]], x_[t[2]]));
+  }
 
   /// The pair (f, g), f < g, if they meet; `exact`: PMP found it, else the tolerance tests
   /// decide (coplanar overlap, fold).
@@ -226,8 +230,7 @@ private:
   bool coplanar_overlap(std::size_t f, std::size_t g, const SharedVertices &shared,
                         Vec3 *point) const {
     const auto &s = faces_[f], &t = faces_[g];
-    const Vec3 mp = unit_normal(x_[s[0]], x_[s[1]], x_[s[2]]),
-               mq = unit_normal(x_[t[0]], x_[t[1]], x_[t[2]]);
+    const Vec3 &mp = normals_[f], &mq = normals_[g];
     if (mp.isZero() || mq.isZero())
       return false; // degenerate: the validation rejects these before
     bool p_in_q_plane = true, q_in_p_plane = true;
@@ -261,6 +264,7 @@ private:
   const std::vector<Vec3> &x_;
   const std::vector<std::array<unsigned, 3>> &faces_;
   double tolerance_;
+  std::vector<Vec3> normals_; ///< unit normals of the faces (zero if degenerate)
   std::map<std::pair<std::size_t, std::size_t>, SelfIntersection> found_;
 };
 
@@ -314,7 +318,8 @@ std::vector<SelfIntersection> find_self_intersections(const TriangleSurface &sur
     box_pointers.push_back(&b);
   CGAL::box_self_intersection_d<CGAL::Sequential_tag>(
       box_pointers.begin(), box_pointers.end(),
-      [&](const Box *a, const Box *b) { search.consider(a->info(), b->info(), false); });
+      [&](const Box *a, const Box *b) { search.consider(a->info(), b->info(), false); },
+      std::ptrdiff_t(2000)); // PMP's cutoff: below it, boxes are scanned instead of split
   return search.result();
 }
 

@@ -65,8 +65,8 @@ void mesh_file(const std::filesystem::path &file) {
 
 /// The stages of loading a shape file, each the best of 5 runs: parsing, validation (which
 /// includes the self-intersection search) and the self-intersection search alone, at the
-/// validation's tolerance (1e-9 of the bounding-box diagonal); then, as a margin, the pairs a
-/// 1000 times coarser tolerance would flag.
+/// validation's tolerance (1e-9 of the bounding-box diagonal, for faces in one plane and folds;
+/// the rest is exact); then, as a margin, the pairs a 1000 times coarser tolerance would flag.
 void load_times(const std::filesystem::path &file) {
   try {
     double read = 1e9, validate = 1e9, search = 1e9;
