@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -345,6 +346,9 @@ TEST(SelfIntersection, PhobosModelHasNone) {
   const TriangleSurface s = validate_surface(raw, 1.0); // file units (km)
   ASSERT_EQ(s.n_triangles(), 31158u);
   EXPECT_TRUE(find_self_intersections(s, 1e-9 * diagonal(s)).empty());
+  // CGAL's interval filters switch the rounding mode; it must be back to nearest afterwards
+  // (every later computation relies on it).
+  EXPECT_EQ(std::fegetround(), FE_TONEAREST);
 }
 
 TEST(SelfIntersection, VertexPushedThroughTheFarSideIsFound) {
