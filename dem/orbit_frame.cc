@@ -20,13 +20,8 @@ double OrbitFrame::period() const {
 
 Vec3 OrbitFrame::acceleration(const Vec3 &x) const {
   Vec3 a(omega * omega * x[0], omega * omega * x[1], 0.0);
-  if (has_primary) {
-    const Vec3 P = primary();
-    const Vec3 s = P - x;
-    const double s2 = s.squaredNorm();
-    const double s3 = s2 * std::sqrt(s2);
-    a += GM * (s / s3 - P / (distance * distance * distance));
-  }
+  if (has_primary)
+    a += loads::point_mass_tide(x, primary(), GM, primary() / (distance * distance * distance));
   return a;
 }
 

@@ -2,15 +2,16 @@
 // The simulation frame. Its origin is the body's centre of mass on a circular orbit of radius d
 // about the primary; its axes rotate with the mean motion n about z, x toward the primary (the
 // co-orbiting frame of the paper's snapshots). The primary is a point mass fixed at P = (d,0,0).
-// Per unit mass, exactly (no expansion of the tide):
+// Per unit mass, exactly (no expansion of the tide; the tide is loads::point_mass_tide()):
 //   a = GM1 [(P - x)/|P - x|^3 - P/|P|^3]  +  n^2 (x, y, 0)  -  2 n z^ x v,
 // the primary's pull minus that on the origin, centrifugal and Coriolis terms. With
 // n^2 = G (M1 + M2) / d^3 the frame rotates about the barycentre, so the origin is the centre of
-// mass of a body on an exact two-body circular orbit (design.md §3). The primary is not
+// mass of a body on an exact two-body circular orbit (docs/theory.md §2.1). The primary is not
 // perturbed by particles that leave the body (mass ratio ~1.7e-8 for Phobos). Particle spins
 // are relative to the frame and obey dw/dt = torque / I - n z^ x w.
 // Without a primary (has_primary = false) and n = 0 the frame is inertial (tests, settling).
 #include "dem/particles.h"
+#include "loads/point_mass_tide.h"
 
 #include <cmath>
 
@@ -54,12 +55,8 @@ public:
                                    : Vec3::Zero()) {}
   Vec3 operator()(const Vec3 &x) const {
     Vec3 a(w2_ * x[0], w2_ * x[1], 0.0);
-    if (has_primary_) {
-      const Vec3 s = P_ - x;
-      const double s2 = s.squaredNorm();
-      const double s3 = s2 * std::sqrt(s2);
-      a += GM_ * (s / s3 - origin_pull_);
-    }
+    if (has_primary_)
+      a += loads::point_mass_tide(x, P_, GM_, origin_pull_);
     return a;
   }
 

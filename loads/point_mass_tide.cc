@@ -9,11 +9,9 @@ namespace roche::loads {
 
 Vec3 exact_tide(const Vec3 &x, double d, double GM1) {
   const Vec3 D(d, 0, 0);
-  const Vec3 r = D - x;
-  const double rn = r.norm();
-  // Written as the difference of the two attractions; at |x| << d the cancellation costs
-  // ~|D|/|x| ulp, far below the accuracy the loads need (|x|/d >= 1e-4 here).
-  return GM1 * (r / (rn * rn * rn) - D / (d * d * d));
+  // The difference of the two attractions; at |x| << d the cancellation costs ~|D|/|x| ulp, far
+  // below the accuracy the loads need (|x|/d >= 1e-4 here).
+  return point_mass_tide(x, D, GM1, D / (d * d * d));
 }
 
 Vec3 quadrupole_tide(const Vec3 &x, double d, double GM1) {

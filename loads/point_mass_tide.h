@@ -1,7 +1,7 @@
 #pragma once
 // Tide of a point-mass primary and the rotation of a synchronous satellite, in the body frame
 // (origin at the satellite's centre of mass, primary at D = (d, 0, 0), z = orbit normal),
-// design.md §3 and Agrusa & Michel (2026), Sect. 2.1:
+// docs/theory.md §2.1 (L1)-(L3) and Agrusa & Michel (2026), Sect. 2.1:
 //   exact tide       g_tide = GM1 [ (D - x)/|D - x|^3 - D/|D|^3 ],
 //   quadrupole tide  g_tide = (GM1/d^3) (2x, -y, -z)  (first term of the expansion in |x|/d),
 //   rotation         g_rot  = w^2 (x, y, 0),  w^2 = G (M1 + M2) / d^3 (circular, synchronous).
@@ -9,7 +9,22 @@
 // term about the barycentre it leaves w^2 (x, y, 0) in the co-rotating frame.
 #include "loads/body_force.h"
 
+#include <cmath>
+
 namespace roche::loads {
+
+/// The exact point-mass tide [m s^-2] at x: GM [(P - x)/|P - x|^3 - origin_pull], primary GM
+/// [m^3 s^-2] at P [m], origin_pull = P/|P|^3 its pull on the origin per unit GM (callers that
+/// evaluate many points compute it once). The one place the formula is written: the FE loads
+/// (exact_tide(), PointMassTide, hence the surface analysis) and the DEM's orbit frame
+/// (dem/orbit_frame.h) all call it. Inline, so each caller keeps this exact operation order
+/// (the DEM is reproducible bit for bit).
+inline Vec3 point_mass_tide(const Vec3 &x, const Vec3 &P, double GM, const Vec3 &origin_pull) {
+  const Vec3 s = P - x;
+  const double s2 = s.squaredNorm();
+  const double s3 = s2 * std::sqrt(s2);
+  return GM * (s / s3 - origin_pull);
+}
 
 enum class TideModel { exact, quadrupole };
 enum class RotationModel { synchronous, none };
