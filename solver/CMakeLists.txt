@@ -2,6 +2,8 @@
 add_library(roche_solver STATIC
   orbit_parameters.cc
   orbit_stepper.cc
+  failure_criteria.cc
+  load_ramp.cc
   solver_parameters.cc
   rigid_body_modes.cc
   linear_solver.cc

@@ -1,6 +1,8 @@
 #include "solver/orbit_stepper.h"
 
 #include "base/errors.h"
+#include "solver/load_ramp.h"
+#include "solver/step_control.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,17 +15,41 @@
 namespace roche::solver {
 
 namespace {
-constexpr unsigned max_ramp_halvings = 6;
+/// Shorten the step when the plastic zone grows fast or the compliance jumps (approaching
+/// collapse), lengthen it while neither changes much.
+double adapted_step(double step, double plastic_growth, double compliance_growth,
+                    const OrbitParameters &parameters, double min_step, double max_step) {
+  using namespace step_control;
+  if (plastic_growth > parameters.target_plastic_growth || compliance_growth > compliance_jump)
+    return std::max(min_step, shrink * step);
+  if (plastic_growth < slow_plastic_growth * parameters.target_plastic_growth &&
+      compliance_growth < compliance_steady)
+    return std::min(max_step, lengthen * step);
+  return step;
+}
 } // namespace
 
 OrbitStepper::OrbitStepper(EquilibriumProblem &problem, const OrbitParameters &parameters,
                            double primary_radius)
     : problem(problem)
     , parameters(parameters)
-    , primary_radius(primary_radius) {}
+    , primary_radius(primary_radius)
+    , compliance(parameters.compliance_divergence) {}
 
 double OrbitStepper::load_parameter(double distance) const {
   return std::pow(primary_radius / distance, 3);
+}
+
+OnsetCriterion OrbitStepper::onset_criterion(const StepperState &state) const {
+  return OnsetCriterion(OnsetMeasure::plastic_volume_growth, parameters.onset_threshold,
+                        state.fp_after_ramp);
+}
+
+void OrbitStepper::stop(StepperState &state, const StopDecision &decision) const {
+  state.finished = true;
+  state.stop_reason = decision.reason;
+  state.collapse_kind = decision.kind;
+  state.collapse_criterion = describe(decision);
 }
 
 StepRecord OrbitStepper::attempt(StepperState &state, const std::string &phase, double distance,
@@ -37,42 +63,35 @@ StepRecord OrbitStepper::attempt(StepperState &state, const std::string &phase, 
   record.result = problem.solve_at(distance, load_factor);
   record.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!std::isfinite(record.result.displacement_increment_norm) ||
-      !std::isfinite(record.result.max_utilisation)) {
-    record.result.converged = false;
-    record.result.failure_reason = "non-finite solution";
-  }
+  reject_non_finite(record.result);
   return record;
 }
 
 bool OrbitStepper::ramp(StepperState &state, const StepCallback &on_step) {
   const double d0 = parameters.start_distance * primary_radius;
-  double factor = 0;
-  double increment = 1.0 / parameters.ramp_increments;
-  unsigned halvings = 0;
-  while (factor < 1.0 - 1e-12) {
-    const double next = std::min(1.0, factor + increment);
-    StepRecord record = attempt(state, "ramp", d0, next);
-    if (record.result.converged) {
-      problem.commit();
-      record.accepted = true;
-      factor = next;
-      // f_p with the full load at d0 is the reference for onset.
-      state.fp_after_ramp = state.fp_last = record.result.plastic_volume_fraction;
-      on_step(record, state);
-    } else {
-      problem.rollback();
-      on_step(record, state);
-      if (++halvings > max_ramp_halvings) {
-        state.finished = true;
-        state.first_failed = d0;
-        state.collapse_criterion = "no equilibrium at the start distance: the load ramp failed at "
-                                   "load factor " +
-                                   std::to_string(next) + " (" + record.result.failure_reason + ")";
-        return false;
-      }
-      increment /= 2;
-    }
+  StepRecord record;
+  const LoadRampResult ramp = ramp_load(
+      problem, LoadRampSettings::to_full_load(parameters.ramp_increments),
+      [&](double load_factor) {
+        record = attempt(state, "ramp", d0, load_factor);
+        return record.result;
+      },
+      [&](double, const StepResult &result) {
+        record.accepted = result.converged;
+        // f_p with the full load at d0 is the reference for onset.
+        if (result.converged)
+          state.fp_after_ramp = state.fp_last = result.plastic_volume_fraction;
+        on_step(record, state);
+      });
+  if (!ramp.reached()) {
+    state.first_failed = d0;
+    StopDecision decision;
+    decision.reason = StopReason::no_start_equilibrium;
+    decision.kind = CollapseKind::no_equilibrium;
+    decision.ramp_load_factor = ramp.failed_load_factor;
+    decision.solver_failure = record.result.failure_reason;
+    stop(state, decision);
+    return false;
   }
   state.ramp_done = true;
   state.distance = d0;
@@ -81,17 +100,116 @@ bool OrbitStepper::ramp(StepperState &state, const StepCallback &on_step) {
   return true;
 }
 
+StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) {
+  if (state.finished)
+    return state;
+  if (!state.ramp_done && !ramp(state, on_step))
+    return state;
+  const double d_end = parameters.end_distance * primary_radius;
+  while (!state.finished) {
+    if (state.distance <= d_end * (1 + step_control::distance_round_off)) {
+      StopDecision decision;
+      decision.reason = StopReason::end_distance_reached;
+      stop(state, decision);
+      break;
+    }
+    step_inward(state, on_step);
+  }
+  return state;
+}
+
+void OrbitStepper::step_inward(StepperState &state, const StepCallback &on_step) {
+  const double target = inward_target(state);
+  StepRecord record = attempt(state, "step", target, 1.0);
+  if (!record.result.converged || !compliance_accepts(state, record, target)) {
+    reject_step(state, record, target, on_step);
+    return;
+  }
+  if (!settle_onset(state, record, target, on_step))
+    return;
+  accept_step(state, record, target, on_step);
+}
+
+double OrbitStepper::inward_target(const StepperState &state) const {
+  const double d_end = parameters.end_distance * primary_radius;
+  double target = std::max(d_end, state.distance - state.step);
+  // The compliance diverged at that distance: bisect toward it instead of trying it again.
+  if (state.diverged_distance &&
+      target <= *state.diverged_distance * (1 + step_control::distance_round_off))
+    target = 0.5 * (state.distance + *state.diverged_distance);
+  return target;
+}
+
+bool OrbitStepper::compliance_accepts(StepperState &state, StepRecord &record,
+                                      double target) const {
+  const double load_change = load_parameter(target) - state.last_load_parameter;
+  record.compliance_ratio = ComplianceMonitor::ratio(
+      ComplianceMonitor::incremental_compliance(record.result, load_change),
+      state.reference_compliance);
+  if (!compliance.diverged(record.compliance_ratio))
+    return true;
+  record.result.failure_reason = describe_compliance_divergence(record.compliance_ratio);
+  return false;
+}
+
+void OrbitStepper::reject_step(StepperState &state, const StepRecord &record, double target,
+                               const StepCallback &on_step) {
+  problem.rollback();
+  // A converged step was rejected only because its compliance diverged.
+  const bool diverged = record.result.converged;
+  if (diverged)
+    state.diverged_distance = target;
+  on_step(record, state);
+  const double min_step_bound = min_step() * (1 + step_control::step_round_off);
+  if (state.step <= min_step_bound || state.distance - target <= min_step_bound) {
+    state.last_converged = state.distance;
+    state.first_failed = target;
+    StopDecision decision;
+    decision.reason = StopReason::collapse_at_minimum_step;
+    decision.kind = diverged ? CollapseKind::compliance_divergence : CollapseKind::no_equilibrium;
+    decision.compliance_ratio = record.compliance_ratio;
+    decision.solver_failure = record.result.failure_reason;
+    stop(state, decision);
+    return;
+  }
+  state.step = std::max(min_step(), step_control::shrink * (state.distance - target));
+}
+
+bool OrbitStepper::settle_onset(StepperState &state, StepRecord &record, double target,
+                                const StepCallback &on_step) {
+  const OnsetCriterion onset = onset_criterion(state);
+  if (state.onset_distance || !onset.past_onset(record.result))
+    return true;
+  if (!parameters.refine_onset || !(state.distance - target > min_step())) {
+    state.onset_distance = target;
+    state.onset_upper_bound = state.distance;
+    return true;
+  }
+  problem.rollback();
+  refine_onset(state, target, state.distance, onset.excess(record.result), on_step);
+  // Re-solve the accepted step from the committed state (the refinement discarded it). The
+  // fresh record has no compliance ratio (0) and is not checked against the divergence again.
+  record = attempt(state, "step", target, 1.0);
+  if (record.result.converged)
+    return true;
+  problem.rollback();
+  on_step(record, state);
+  state.step = std::max(min_step(), step_control::shrink * state.step);
+  return false;
+}
+
 void OrbitStepper::refine_onset(StepperState &state, double inner, double outer,
                                 double excess_inner, const StepCallback &on_step) {
-  // f_p has crossed the threshold between `outer` (committed, below) and `inner` (above).
-  // The excess e(d) = f_p - f_p(ramp) - threshold is smooth in d, so the linear interpolation
-  // of e between the bracket ends is close to the crossing: trial solves just outside and
-  // then just inside that estimate usually close the bracket in two solves (plain bisection
-  // needs about log2(step / tolerance), e.g. 7). A trial that shrinks the bracket by less than
-  // half is followed by a bisection, so the worst case stays that of bisection. Trials are
-  // solved from the committed state and discarded.
-  const double tolerance = parameters.minimum_step * primary_radius;
-  double excess_outer = state.fp_last - state.fp_after_ramp - parameters.onset_threshold;
+  // The onset excess has crossed zero between `outer` (committed, below) and `inner` (above).
+  // It is smooth in d, so its linear interpolation between the bracket ends is close to the
+  // crossing: trial solves just outside and then just inside that estimate usually close the
+  // bracket in two solves (plain bisection needs about log2(step / tolerance), e.g. 7). A trial
+  // that shrinks the bracket by less than half is followed by a bisection, so the worst case
+  // stays that of bisection. Trials are solved from the committed state and discarded.
+  using namespace step_control;
+  const OnsetCriterion onset = onset_criterion(state);
+  const double tolerance = min_step();
+  double excess_outer = onset.excess(state.fp_last);
   bool interpolate = excess_inner > 0 && excess_outer <= 0;
   bool aim_outside = true;
   while (outer - inner > tolerance) {
@@ -100,17 +218,16 @@ void OrbitStepper::refine_onset(StepperState &state, double inner, double outer,
     if (interpolate) {
       const double estimate =
           outer + (inner - outer) * (-excess_outer) / (excess_inner - excess_outer);
-      const double offset = (aim_outside ? 0.45 : -0.45) * tolerance;
-      middle = std::clamp(estimate + offset, inner + 0.05 * width, outer - 0.05 * width);
+      const double offset = (aim_outside ? aim_offset : -aim_offset) * tolerance;
+      middle = std::clamp(estimate + offset, inner + bracket_margin * width,
+                          outer - bracket_margin * width);
     }
     StepRecord record = attempt(state, "onset-bisection", middle, 1.0);
     problem.rollback();
     on_step(record, state);
-    const double excess =
-        record.result.plastic_volume_fraction - state.fp_after_ramp - parameters.onset_threshold;
-    bool above = true; // no equilibrium there: certainly past onset
-    if (record.result.converged)
-      above = excess > 0;
+    const double excess = onset.excess(record.result);
+    // No equilibrium there: certainly past onset.
+    const bool above = !record.result.converged || excess > 0;
     if (above) {
       inner = middle;
       excess_inner = record.result.converged ? excess : excess_inner;
@@ -120,140 +237,58 @@ void OrbitStepper::refine_onset(StepperState &state, double inner, double outer,
       excess_outer = excess;
       aim_outside = false;
     }
-    interpolate = record.result.converged && outer - inner <= 0.5 * width;
+    interpolate = record.result.converged && outer - inner <= interpolation_progress * width;
   }
   state.onset_distance = inner;
   state.onset_upper_bound = outer;
 }
 
+void OrbitStepper::accept_step(StepperState &state, StepRecord &record, double target,
+                               const StepCallback &on_step) {
+  problem.commit();
+  record.accepted = true;
+  const double plastic_growth = record.result.plastic_volume_fraction - state.fp_last;
+  state.fp_last = record.result.plastic_volume_fraction;
+  const double committed_before = state.distance;
+  state.distance = target;
+  state.last_load_parameter = load_parameter(target);
+  const double compliance_growth = record.compliance_ratio / state.last_compliance_ratio;
+  state.last_compliance_ratio =
+      std::max(record.compliance_ratio, step_control::minimum_compliance_ratio);
+  state.step = adapted_step(state.step, plastic_growth, compliance_growth, parameters, min_step(),
+                            parameters.maximum_step * primary_radius);
+  aim_at_compliance_divergence(state, committed_before, record.compliance_ratio);
+  if (state.diverged_distance && state.distance - *state.diverged_distance <=
+                                     min_step() * (1 + step_control::step_round_off)) {
+    // Bracketed to the tolerance: no need to try the diverged distance again.
+    state.last_converged = state.distance;
+    state.first_failed = *state.diverged_distance;
+    StopDecision decision;
+    decision.reason = StopReason::collapse_within_tolerance;
+    decision.kind = CollapseKind::compliance_divergence;
+    stop(state, decision);
+  }
+  on_step(record, state);
+}
+
 void OrbitStepper::aim_at_compliance_divergence(StepperState &state, double committed_before,
                                                 double ratio) const {
-  // Near collapse ln(compliance) grows almost linearly as d decreases: extrapolating it through
-  // the last two accepted steps predicts where the ratio reaches the divergence factor. Aim the
-  // next step just outside that distance and the one after just inside it, so the collapse is
-  // bracketed to the tolerance in two solves instead of a run of halvings (each near-collapse
-  // solve is the most expensive of the run). A wrong prediction costs nothing extra: the step
-  // only ever shortens, and failures still halve it.
+  // Aim the next step just outside the predicted divergence and the one after just inside it,
+  // so the collapse is bracketed to the tolerance in two solves instead of a run of halvings
+  // (each near-collapse solve is the most expensive of the run). A wrong prediction costs
+  // nothing extra: the step only ever shortens, and failures still halve it.
+  using step_control::aim_offset;
   const double previous_ratio =
       state.previous_distance == committed_before ? state.previous_compliance_ratio : 0;
   state.previous_distance = state.distance;
   state.previous_compliance_ratio = ratio;
-  const double divergence = parameters.compliance_divergence;
-  const double min_step = parameters.minimum_step * primary_radius;
-  if (!(previous_ratio > 0) || !(ratio > previous_ratio) || ratio < 0.2 * divergence ||
-      ratio >= divergence)
+  const auto gap =
+      compliance.distance_to_divergence(committed_before, previous_ratio, state.distance, ratio);
+  if (!gap || *gap >= state.step)
     return;
-  const double slope = std::log(ratio / previous_ratio) / (committed_before - state.distance);
-  const double gap = std::log(divergence / ratio) / slope; // predicted distance to divergence
-  if (!std::isfinite(gap) || gap >= state.step)
-    return;
-  const double aimed = gap > 1.45 * min_step ? gap - 0.45 * min_step : min_step;
-  state.step = std::max(min_step, std::min(state.step, aimed));
-}
-
-StepperState OrbitStepper::run(const StepCallback &on_step, StepperState state) {
-  if (state.finished)
-    return state;
-  if (!state.ramp_done) {
-    if (!ramp(state, on_step))
-      return state;
-  }
-  const double d_end = parameters.end_distance * primary_radius;
-  const double min_step = parameters.minimum_step * primary_radius;
-  const double max_step = parameters.maximum_step * primary_radius;
-
-  while (!state.finished) {
-    if (state.distance <= d_end * (1 + 1e-12)) {
-      state.finished = true;
-      state.collapse_criterion = "no collapse down to the end distance";
-      break;
-    }
-    double target = std::max(d_end, state.distance - state.step);
-    if (state.diverged_distance && target <= *state.diverged_distance * (1 + 1e-12))
-      target = 0.5 * (state.distance + *state.diverged_distance);
-    StepRecord record = attempt(state, "step", target, 1.0);
-    bool accept = record.result.converged;
-    if (accept) {
-      const double dlambda = load_parameter(target) - state.last_load_parameter;
-      const double compliance = record.result.displacement_increment_norm / dlambda;
-      if (state.reference_compliance <= 0)
-        state.reference_compliance = compliance;
-      record.compliance_ratio =
-          state.reference_compliance > 0 ? compliance / state.reference_compliance : 1.0;
-      if (record.compliance_ratio > parameters.compliance_divergence) {
-        accept = false;
-        record.result.failure_reason = "incremental compliance diverged (ratio " +
-                                       std::to_string(record.compliance_ratio) + ")";
-      }
-    }
-    if (!accept) {
-      problem.rollback();
-      if (record.result.converged) // converged, but the compliance diverged
-        state.diverged_distance = target;
-      on_step(record, state);
-      if (state.step <= min_step * (1 + 1e-9) || state.distance - target <= min_step * (1 + 1e-9)) {
-        state.finished = true;
-        state.last_converged = state.distance;
-        state.first_failed = target;
-        state.collapse_criterion =
-            record.result.converged
-                ? record.result.failure_reason + " at the minimum step"
-                : "Newton failed at the minimum step (" + record.result.failure_reason + ")";
-        break;
-      }
-      state.step = std::max(min_step, 0.5 * (state.distance - target));
-      continue;
-    }
-
-    const bool crosses_onset =
-        !state.onset_distance &&
-        record.result.plastic_volume_fraction - state.fp_after_ramp > parameters.onset_threshold;
-    if (crosses_onset && parameters.refine_onset && state.distance - target > min_step) {
-      problem.rollback();
-      refine_onset(state, target, state.distance,
-                   record.result.plastic_volume_fraction - state.fp_after_ramp -
-                       parameters.onset_threshold,
-                   on_step);
-      // Re-solve the accepted step from the committed state (the bisection discarded it).
-      record = attempt(state, "step", target, 1.0);
-      if (!record.result.converged) {
-        problem.rollback();
-        on_step(record, state);
-        state.step = std::max(min_step, 0.5 * state.step);
-        continue;
-      }
-    } else if (crosses_onset) {
-      state.onset_distance = target;
-      state.onset_upper_bound = state.distance;
-    }
-
-    problem.commit();
-    record.accepted = true;
-    const double growth = record.result.plastic_volume_fraction - state.fp_last;
-    state.fp_last = record.result.plastic_volume_fraction;
-    const double committed_before = state.distance;
-    state.distance = target;
-    state.last_load_parameter = load_parameter(target);
-    // Adapt: shorten when the plastic zone grows fast or the compliance jumps (approaching
-    // collapse), lengthen while neither changes much.
-    const double compliance_growth = record.compliance_ratio / state.last_compliance_ratio;
-    state.last_compliance_ratio = std::max(record.compliance_ratio, 1e-12);
-    if (growth > parameters.target_plastic_growth || compliance_growth > 1.5)
-      state.step = std::max(min_step, 0.5 * state.step);
-    else if (growth < 0.25 * parameters.target_plastic_growth && compliance_growth < 1.1)
-      state.step = std::min(max_step, 1.5 * state.step);
-    aim_at_compliance_divergence(state, committed_before, record.compliance_ratio);
-    if (state.diverged_distance &&
-        state.distance - *state.diverged_distance <= min_step * (1 + 1e-9)) {
-      // Bracketed to the tolerance: no need to try the diverged distance again.
-      state.finished = true;
-      state.last_converged = state.distance;
-      state.first_failed = *state.diverged_distance;
-      state.collapse_criterion = "incremental compliance diverged within the collapse tolerance";
-    }
-    on_step(record, state);
-  }
-  return state;
+  const double aimed =
+      *gap > (1 + aim_offset) * min_step() ? *gap - aim_offset * min_step() : min_step();
+  state.step = std::max(min_step(), std::min(state.step, aimed));
 }
 
 std::string StepperState::serialise() const {

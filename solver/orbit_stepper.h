@@ -1,7 +1,9 @@
 #pragma once
-// The orbit stepper (design.md §5): ramp the load at d0, step the orbit inward with adaptive
-// steps, detect local failure onset, and bracket global collapse by step halving.
+// The orbit stepper (docs/run.md): ramp the load at d0, step the orbit inward with adaptive
+// steps, detect local failure onset, and bracket global collapse by step halving. What counts as
+// onset and collapse is in solver/failure_criteria.h.
 #include "solver/equilibrium_problem.h"
+#include "solver/failure_criteria.h"
 #include "solver/orbit_parameters.h"
 
 #include <functional>
@@ -47,6 +49,11 @@ struct StepperState {
   /// toward collapse, so it would diverge there from any state further in as well: later
   /// steps bisect toward it instead of trying it again.
   std::optional<double> diverged_distance;
+  /// Why the run stopped and how collapse was recognised (decisions use these), and the
+  /// description of it written to the summary (output only). serialise() does not carry the two
+  /// enums yet: a finished state read back from a checkpoint has only the description.
+  StopReason stop_reason = StopReason::running;
+  CollapseKind collapse_kind = CollapseKind::none;
   std::string collapse_criterion;
 
   std::string serialise() const;
@@ -67,19 +74,39 @@ public:
 private:
   StepRecord attempt(StepperState &state, const std::string &phase, double distance,
                      double load_factor);
+  /// Ramp the full load at the start distance; false (and the run stopped) if it fails.
   bool ramp(StepperState &state, const StepCallback &on_step);
+  /// One attempted inward step: accepted, rejected (bracketing collapse) or onset refined.
+  void step_inward(StepperState &state, const StepCallback &on_step);
+  double inward_target(const StepperState &state) const;
+  /// Compliance of a converged step: false (with the failure reason set) if it diverged.
+  bool compliance_accepts(StepperState &state, StepRecord &record, double target) const;
+  /// A failed step: shorten the step, or stop with the collapse bracketed at the minimum step.
+  void reject_step(StepperState &state, const StepRecord &record, double target,
+                   const StepCallback &on_step);
+  /// Record onset if the converged step at `target` crosses it, refining the crossing first.
+  /// False if the step, re-solved after the refinement, failed (the step was shortened).
+  bool settle_onset(StepperState &state, StepRecord &record, double target,
+                    const StepCallback &on_step);
   /// Locate the onset between `inner` (past the threshold by `excess_inner` > 0) and `outer`
   /// (the committed distance, below it) to the minimum step.
   void refine_onset(StepperState &state, double inner, double outer, double excess_inner,
                     const StepCallback &on_step);
-  double load_parameter(double distance) const;
+  /// Commit a converged step, adapt the step and stop if collapse is bracketed.
+  void accept_step(StepperState &state, StepRecord &record, double target,
+                   const StepCallback &on_step);
   /// Shorten the step so that it lands next to where the compliance is predicted to diverge.
   void aim_at_compliance_divergence(StepperState &state, double committed_before,
                                     double ratio) const;
+  void stop(StepperState &state, const StopDecision &decision) const;
+  OnsetCriterion onset_criterion(const StepperState &state) const;
+  double load_parameter(double distance) const;
+  double min_step() const { return parameters.minimum_step * primary_radius; }
 
   EquilibriumProblem &problem;
   OrbitParameters parameters;
   double primary_radius;
+  ComplianceMonitor compliance;
 };
 
 } // namespace roche::solver

@@ -11,6 +11,7 @@
 #include "materials/make_stress_update.h"
 #include "mesh/mesh_parameters.h"
 #include "solver/free_body_problem.h"
+#include "solver/load_ramp.h"
 #include "solver/orbit_parameters.h"
 #include "solver/solver_parameters.h"
 
@@ -131,48 +132,37 @@ int SolveCommand::run(const CommandContext &context) const {
       " geometry); setup " + std::to_string(info.setup_time) + " s");
 
   // Ramp from zero stress; halve the increment on failure.
-  double factor = 0, increment = 1.0 / orbit.ramp_increments;
-  unsigned halvings = 0;
-  constexpr unsigned max_halvings = 6;
   Json steps = Json::array();
-  solver::SolveResult last;
-  bool reached = true;
+  solver::SolveResult last, last_failed;
+  const solver::LoadRampResult ramp = solver::ramp_load(
+      problem, d, solver::LoadRampSettings::to_full_load(orbit.ramp_increments),
+      [&](double next, const solver::StepResult &) {
+        const solver::SolveResult &r = problem.last_solve();
+        std::ostringstream line;
+        line << "  load " << next << ": " << (r.converged ? "converged" : "FAILED") << " in "
+             << r.newton_iterations << " Newton iterations (" << r.linear_iterations << " "
+             << r.linear_solver << " iterations, relative residual " << r.final_residual
+             << "), f_p " << r.plastic_volume_fraction << ", max utilisation " << r.max_utilisation
+             << ", max |u| " << r.max_displacement << " m" << (r.converged ? "" : ": ")
+             << r.failure_reason;
+        say(line.str());
+        Json s = Json::object();
+        s["load_factor"] = next;
+        s["converged"] = r.converged;
+        s["newton_iterations"] = r.newton_iterations;
+        s["final_relative_residual"] = r.final_residual;
+        s["failure_reason"] = r.failure_reason;
+        steps.push_back(s);
+        (r.converged ? last : last_failed) = r;
+      });
+  const bool reached = ramp.reached();
+  const double factor = ramp.load_factor;
   std::string failure;
-  while (factor < 1 - 1e-12) {
-    const double next = std::min(1.0, factor + increment);
-    const solver::SolveResult r = problem.solve(d, next);
-    {
-      std::ostringstream line;
-      line << "  load " << next << ": " << (r.converged ? "converged" : "FAILED") << " in "
-           << r.newton_iterations << " Newton iterations (" << r.linear_iterations << " "
-           << r.linear_solver << " iterations, relative residual " << r.final_residual << "), f_p "
-           << r.plastic_volume_fraction << ", max utilisation " << r.max_utilisation << ", max |u| "
-           << r.max_displacement << " m" << (r.converged ? "" : ": ") << r.failure_reason;
-      say(line.str());
-    }
-    Json s = Json::object();
-    s["load_factor"] = next;
-    s["converged"] = r.converged;
-    s["newton_iterations"] = r.newton_iterations;
-    s["final_relative_residual"] = r.final_residual;
-    s["failure_reason"] = r.failure_reason;
-    steps.push_back(s);
-    if (r.converged) {
-      problem.commit();
-      factor = next;
-      last = r;
-    } else {
-      problem.rollback();
-      if (++halvings > max_halvings) {
-        reached = false;
-        failure = "no equilibrium at d = " + std::to_string(d_RM) +
-                  " R1: the load ramp failed at load factor " + std::to_string(next) + " (" +
-                  r.failure_reason + ")";
-        last = r;
-        break;
-      }
-      increment *= 0.5;
-    }
+  if (!reached) {
+    failure = "no equilibrium at d = " + std::to_string(d_RM) +
+              " R1: the load ramp failed at load factor " +
+              std::to_string(ramp.failed_load_factor) + " (" + last_failed.failure_reason + ")";
+    last = last_failed;
   }
 
   // Fields of the last converged state.

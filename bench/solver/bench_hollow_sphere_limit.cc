@@ -6,6 +6,7 @@
 #include "bench/common/parse_list.h"
 #include "materials/make_stress_update.h"
 #include "solver/free_body_problem.h"
+#include "solver/load_ramp.h"
 #include "solver_test_support.h"
 
 #include <deal.II/base/mpi.h>
@@ -66,29 +67,27 @@ int main(int argc, char **argv) {
         prm.max_newton_iterations = 25;
         solver::FreeBodyProblem problem(MPI_COMM_WORLD, mesh, prm, materials::make_stress_update(m),
                                         loads, solver::test::shell_projection(a, b));
-        double factor = 0, step = 0.4;
+        // 0.4 p_MC, then 0.2, halved on failure; locking elements may carry any load: give up
+        // at 3 p_MC.
+        solver::LoadRampSettings search;
+        search.first_increment = 0.4;
+        search.increment = 0.2;
+        search.target = 3;
+        search.min_increment = 0.002;
         unsigned newton = 0;
-        // Locking elements may carry any load: give up at 3 p_MC.
-        while (step > 0.002 && factor < 3) {
-          const auto r = problem.solve(0, factor + step);
-          newton += r.newton_iterations;
-          if (verbose && root) {
-            std::cout << "    p/p_MC " << factor + step << (r.converged ? " ok" : " failed: ")
-                      << r.failure_reason << "  f_p " << r.plastic_volume_fraction << "\n";
-            for (const auto &it : r.history)
-              std::cout << "      " << it.iteration << " " << it.relative_residual << " alpha "
-                        << it.step_length << " its " << it.linear_iterations << "\n";
-          }
-          if (r.converged) {
-            problem.commit();
-            factor += step;
-            if (factor < 0.6)
-              step = 0.2;
-          } else {
-            problem.rollback();
-            step *= 0.5;
-          }
-        }
+        const auto ramp = solver::ramp_load(
+            problem, 0, search, [&](double load_factor, const solver::StepResult &) {
+              const solver::SolveResult &r = problem.last_solve();
+              newton += r.newton_iterations;
+              if (!verbose || !root)
+                return;
+              std::cout << "    p/p_MC " << load_factor << (r.converged ? " ok" : " failed: ")
+                        << r.failure_reason << "  f_p " << r.plastic_volume_fraction << "\n";
+              for (const auto &it : r.history)
+                std::cout << "      " << it.iteration << " " << it.relative_residual << " alpha "
+                          << it.step_length << " its " << it.linear_iterations << "\n";
+            });
+        const double factor = ramp.load_factor, step = ramp.increment;
         if (root)
           std::cout << "  " << phi_deg << "  P" << degree << "  " << level << "  "
                     << problem.info().n_dofs << "  [" << std::setprecision(4) << factor << ", "

@@ -4,6 +4,7 @@
 // plastic solution.
 #include "materials/make_stress_update.h"
 #include "solver/free_body_problem.h"
+#include "solver/load_ramp.h"
 #include "solver_test_support.h"
 
 #include <deal.II/base/utilities.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 
 namespace roche::solver {
 namespace {
@@ -91,30 +93,27 @@ TEST(HollowSphere, LimitPressureMatchesMohrCoulomb) {
   prm.max_newton_iterations = 15;
   FreeBodyProblem problem(MPI_COMM_WORLD, mesh, prm, drucker_prager_outer(), pressure_load(p_limit),
                           test::shell_projection(a, b));
-  // Load control in fractions of the closed-form limit: halve the step on failure.
-  double factor = 0, step = 0.4;
-  unsigned attempts = 0;
+  // Load control in fractions of the closed-form limit: 0.4, then 0.2, halved on failure.
+  LoadRampSettings search;
+  search.first_increment = 0.4;
+  search.increment = 0.2;
+  search.target = std::numeric_limits<double>::infinity();
+  search.min_increment = 0.004;
+  search.max_attempts = 40;
   std::cout << "hollow sphere, P2, " << problem.info().n_dofs << " DOFs, p_MC = " << p_limit
             << " Pa\n";
-  while (step > 0.004 && attempts < 40) {
-    ++attempts;
-    const SolveResult r = problem.solve(0, factor + step);
-    std::cout << "  p/p_MC = " << std::setw(8) << factor + step
-              << (r.converged ? "  ok " : "  failed") << "  Newton " << r.newton_iterations
-              << "  f_p " << r.plastic_volume_fraction << "  max |u| " << r.max_displacement
-              << "  linear iterations " << r.linear_iterations << "  " << r.failure_reason << "\n";
-    if (r.converged) {
-      problem.commit();
-      factor += step;
-      if (factor < 0.6)
-        step = 0.2;
-    } else {
-      problem.rollback();
-      step *= 0.5;
-    }
-  }
+  const LoadRampResult ramp =
+      ramp_load(problem, 0, search, [&](double load_factor, const StepResult &) {
+        const SolveResult &r = problem.last_solve();
+        std::cout << "  p/p_MC = " << std::setw(8) << load_factor
+                  << (r.converged ? "  ok " : "  failed") << "  Newton " << r.newton_iterations
+                  << "  f_p " << r.plastic_volume_fraction << "  max |u| " << r.max_displacement
+                  << "  linear iterations " << r.linear_iterations << "  " << r.failure_reason
+                  << "\n";
+      });
+  const double factor = ramp.load_factor;
   std::cout << "  limit pressure: FE " << factor * p_limit << " Pa (bracket [" << factor << ", "
-            << factor + 2 * step << "] x p_MC), relative error " << factor - 1 << "\n";
+            << factor + 2 * ramp.increment << "] x p_MC), relative error " << factor - 1 << "\n";
   EXPECT_NEAR(factor, 1.0, 0.02);
 }
 

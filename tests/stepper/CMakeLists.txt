@@ -1,1 +1,3 @@
-roche_add_gtest(test_orbit_stepper SOURCES test_orbit_stepper.cc LIBS roche_solver LABELS solver)
+roche_add_gtest(test_orbit_stepper
+  SOURCES test_orbit_stepper.cc test_failure_criteria.cc test_load_ramp.cc
+  LIBS roche_solver LABELS solver)

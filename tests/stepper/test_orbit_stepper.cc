@@ -190,3 +190,55 @@ TEST(OrbitStepper, StateSerialisationRoundTrips) {
   EXPECT_EQ(t.collapse_criterion, s.collapse_criterion);
   EXPECT_THROW(StepperState::deserialise("bogus 1\n"), roche::InputError);
 }
+
+TEST(OrbitStepper, StopDecisionsTravelAsEnums) {
+  {
+    ModelProblem problem(2.2, 1.9);
+    const auto s = OrbitStepper(problem, parameters(), R).run([](auto &, auto &) {});
+    EXPECT_EQ(s.stop_reason, StopReason::collapse_at_minimum_step);
+    EXPECT_EQ(s.collapse_kind, CollapseKind::no_equilibrium);
+  }
+  {
+    ModelProblem problem(2.2, 1.9);
+    auto p = parameters();
+    p.compliance_divergence = 10;
+    const auto s = OrbitStepper(problem, p, R).run([](auto &, auto &) {});
+    EXPECT_TRUE(s.stop_reason == StopReason::collapse_at_minimum_step ||
+                s.stop_reason == StopReason::collapse_within_tolerance);
+    EXPECT_EQ(s.collapse_kind, CollapseKind::compliance_divergence);
+  }
+  {
+    ModelProblem problem(1.2, 1.1);
+    const auto s = OrbitStepper(problem, parameters(), R).run([](auto &, auto &) {});
+    EXPECT_EQ(s.stop_reason, StopReason::end_distance_reached);
+    EXPECT_EQ(s.collapse_kind, CollapseKind::none);
+    EXPECT_EQ(s.collapse_criterion, "no collapse down to the end distance");
+  }
+}
+
+TEST(OrbitStepper, NoEquilibriumAtTheStartStopsInTheRamp) {
+  // Collapse outside the start distance: the ramp at d0 = 2.76 R_M fails once the load factor
+  // exceeds (2.76 / 3)^3 = 0.779, after 6 halvings of the 0.2 increment.
+  ModelProblem problem(3.2, 3.0);
+  unsigned ramp_attempts = 0, rejected = 0;
+  const auto s = OrbitStepper(problem, parameters(), R).run([&](const StepRecord &r, auto &) {
+    EXPECT_EQ(r.phase, "ramp");
+    ++ramp_attempts;
+    rejected += r.accepted ? 0 : 1;
+  });
+  EXPECT_TRUE(s.finished);
+  EXPECT_FALSE(s.ramp_done);
+  EXPECT_EQ(s.stop_reason, StopReason::no_start_equilibrium);
+  EXPECT_EQ(s.collapse_kind, CollapseKind::no_equilibrium);
+  ASSERT_TRUE(s.first_failed.has_value());
+  EXPECT_DOUBLE_EQ(*s.first_failed / R, 2.76);
+  EXPECT_FALSE(s.last_converged.has_value());
+  EXPECT_EQ(rejected, 7u);
+  EXPECT_GT(ramp_attempts, rejected);
+  EXPECT_EQ(s.collapse_criterion.rfind("no equilibrium at the start distance: the load ramp failed "
+                                       "at load factor 0.7",
+                                       0),
+            0u)
+      << s.collapse_criterion;
+  EXPECT_NE(s.collapse_criterion.find("(no equilibrium (model))"), std::string::npos);
+}

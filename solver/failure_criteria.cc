@@ -1,0 +1,124 @@
+#include "solver/failure_criteria.h"
+
+#include <cmath>
+
+namespace roche::solver {
+
+namespace {
+/// The divergence of the compliance is extrapolated only once the ratio exceeds this fraction of
+/// the divergence factor: further out ln(ratio) is not yet linear in d.
+constexpr double extrapolation_onset_fraction = 0.2;
+} // namespace
+
+OnsetCriterion::OnsetCriterion(OnsetMeasure measure, double threshold, double value_after_ramp)
+    : measure_kind(measure)
+    , threshold(threshold)
+    , value_after_ramp(value_after_ramp) {}
+
+double OnsetCriterion::measure(const StepResult &result) const {
+  switch (measure_kind) {
+  case OnsetMeasure::plastic_volume_growth:
+    return result.plastic_volume_fraction;
+  }
+  return result.plastic_volume_fraction;
+}
+
+double OnsetCriterion::excess(double measured) const {
+  return measured - value_after_ramp - threshold;
+}
+
+ComplianceMonitor::ComplianceMonitor(double divergence_factor)
+    : divergence_factor(divergence_factor) {}
+
+double ComplianceMonitor::incremental_compliance(const StepResult &result, double load_change) {
+  return result.displacement_increment_norm / load_change;
+}
+
+double ComplianceMonitor::ratio(double compliance, double &reference) {
+  if (reference <= 0)
+    reference = compliance;
+  return reference > 0 ? compliance / reference : 1.0;
+}
+
+std::optional<double> ComplianceMonitor::distance_to_divergence(double previous_distance,
+                                                                double previous_ratio,
+                                                                double distance,
+                                                                double ratio) const {
+  if (!(previous_ratio > 0) || !(ratio > previous_ratio) ||
+      ratio < extrapolation_onset_fraction * divergence_factor || ratio >= divergence_factor)
+    return std::nullopt;
+  const double slope = std::log(ratio / previous_ratio) / (previous_distance - distance);
+  const double gap = std::log(divergence_factor / ratio) / slope;
+  if (!std::isfinite(gap))
+    return std::nullopt;
+  return gap;
+}
+
+std::string to_string(OnsetMeasure measure) {
+  switch (measure) {
+  case OnsetMeasure::plastic_volume_growth:
+    return "plastic volume growth";
+  }
+  return "unknown onset measure";
+}
+
+std::string to_string(CollapseKind kind) {
+  switch (kind) {
+  case CollapseKind::none:
+    return "none";
+  case CollapseKind::no_equilibrium:
+    return "no equilibrium";
+  case CollapseKind::compliance_divergence:
+    return "compliance divergence";
+  }
+  return "unknown collapse kind";
+}
+
+std::string to_string(StopReason reason) {
+  switch (reason) {
+  case StopReason::running:
+    return "running";
+  case StopReason::no_start_equilibrium:
+    return "no equilibrium at the start distance";
+  case StopReason::end_distance_reached:
+    return "end distance reached";
+  case StopReason::collapse_at_minimum_step:
+    return "collapse at the minimum step";
+  case StopReason::collapse_within_tolerance:
+    return "collapse within the tolerance";
+  }
+  return "unknown stop reason";
+}
+
+std::string describe_compliance_divergence(double ratio) {
+  return "incremental compliance diverged (ratio " + std::to_string(ratio) + ")";
+}
+
+std::string describe(const StopDecision &decision) {
+  switch (decision.reason) {
+  case StopReason::running:
+    return "";
+  case StopReason::no_start_equilibrium:
+    return "no equilibrium at the start distance: the load ramp failed at load factor " +
+           std::to_string(decision.ramp_load_factor) + " (" + decision.solver_failure + ")";
+  case StopReason::end_distance_reached:
+    return "no collapse down to the end distance";
+  case StopReason::collapse_at_minimum_step:
+    if (decision.kind == CollapseKind::compliance_divergence)
+      return describe_compliance_divergence(decision.compliance_ratio) + " at the minimum step";
+    return "Newton failed at the minimum step (" + decision.solver_failure + ")";
+  case StopReason::collapse_within_tolerance:
+    return "incremental compliance diverged within the collapse tolerance";
+  }
+  return "";
+}
+
+void reject_non_finite(StepResult &result) {
+  if (!std::isfinite(result.displacement_increment_norm) ||
+      !std::isfinite(result.max_utilisation)) {
+    result.converged = false;
+    result.failure_reason = "non-finite solution";
+  }
+}
+
+} // namespace roche::solver

@@ -1,0 +1,101 @@
+#pragma once
+// The failure criteria of the orbit stepper (docs/run.md): when local failure sets in (onset)
+// and when the body has no quasi-static equilibrium any more (collapse). The stepper decides with
+// these; what it decided travels as the enums below, and text exists only for output.
+#include "solver/equilibrium_problem.h"
+
+#include <optional>
+#include <string>
+
+namespace roche::solver {
+
+/// The quantity whose growth marks local failure onset. Further measures (from the yield
+/// pattern, e.g. the depth of the plastic zone) are added here, with their branch in
+/// OnsetCriterion::measure.
+enum class OnsetMeasure {
+  plastic_volume_growth, ///< growth of the plastic volume fraction f_p above its value after the
+                         ///< ramp (a cohesionless free surface is at yield from the start)
+};
+
+/// Local failure onset: a converged state is past onset when its measure exceeds the value after
+/// the load ramp by more than the threshold. The excess is continuous in the orbital distance, so
+/// the stepper may interpolate its zero.
+class OnsetCriterion {
+public:
+  OnsetCriterion(OnsetMeasure measure, double threshold, double value_after_ramp);
+
+  /// The measured quantity of one solve.
+  double measure(const StepResult &result) const;
+  /// Signed excess over the onset threshold of a measured value: > 0 past onset.
+  double excess(double measured) const;
+  double excess(const StepResult &result) const { return excess(measure(result)); }
+  bool past_onset(const StepResult &result) const { return excess(result) > 0; }
+
+private:
+  OnsetMeasure measure_kind;
+  double threshold;
+  double value_after_ramp;
+};
+
+/// The incremental compliance |du| / d((R1/d)^3) of each inward step, relative to that of the
+/// first inward step (the reference). It grows without bound toward collapse: a ratio above the
+/// divergence factor counts as collapse even where Newton still converges.
+class ComplianceMonitor {
+public:
+  explicit ComplianceMonitor(double divergence_factor);
+
+  /// |du| / d lambda of a converged step whose tidal load parameter changed by `load_change`.
+  static double incremental_compliance(const StepResult &result, double load_change);
+  /// The compliance relative to `reference`; the first call (reference <= 0) makes `compliance`
+  /// the reference.
+  static double ratio(double compliance, double &reference);
+  bool diverged(double ratio) const { return ratio > divergence_factor; }
+  /// Predicted inward distance [m] from `distance` to where the ratio reaches the divergence
+  /// factor, by extrapolating ln(ratio) linearly in d through the accepted steps at
+  /// `previous_distance` and `distance` (ln(compliance) grows almost linearly near collapse).
+  /// None while the ratio is not growing, is still far from divergence, or has diverged.
+  std::optional<double> distance_to_divergence(double previous_distance, double previous_ratio,
+                                               double distance, double ratio) const;
+  double factor() const { return divergence_factor; }
+
+private:
+  double divergence_factor;
+};
+
+/// How collapse was recognised.
+enum class CollapseKind {
+  none,                 ///< no collapse (yet)
+  no_equilibrium,       ///< Newton found no equilibrium (or a non-finite one)
+  compliance_divergence ///< equilibrium found, but the incremental compliance diverged
+};
+
+/// Why the orbit stepper stopped.
+enum class StopReason {
+  running,                  ///< not stopped
+  no_start_equilibrium,     ///< the load ramp at the start distance failed
+  end_distance_reached,     ///< no collapse down to the end distance
+  collapse_at_minimum_step, ///< a step no longer than the collapse tolerance failed
+  collapse_within_tolerance ///< an accepted step came within the tolerance of a diverged distance
+};
+
+/// The decision that ended a run, with the numbers its description quotes.
+struct StopDecision {
+  StopReason reason = StopReason::running;
+  CollapseKind kind = CollapseKind::none;
+  double ramp_load_factor = 0; ///< no_start_equilibrium: the load factor that failed
+  double compliance_ratio = 0; ///< compliance divergence at the minimum step: the ratio
+  std::string solver_failure;  ///< no_equilibrium: the solver's own reason (text from it)
+};
+
+/// For output only (summary, steps.csv, log); decisions compare the enums.
+std::string to_string(OnsetMeasure measure);
+std::string to_string(CollapseKind kind);
+std::string to_string(StopReason reason);
+/// The one-line criterion written as the summary's collapse_criterion.
+std::string describe(const StopDecision &decision);
+/// The failure reason of a converged step rejected because its compliance diverged.
+std::string describe_compliance_divergence(double ratio);
+/// A solve whose displacement increment or utilisation is not finite did not converge.
+void reject_non_finite(StepResult &result);
+
+} // namespace roche::solver
