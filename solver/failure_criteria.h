@@ -1,7 +1,8 @@
 #pragma once
-// The failure criteria of the orbit stepper (docs/run.md): when local failure sets in (onset)
-// and when the body has no quasi-static equilibrium any more (collapse). The stepper decides with
-// these; what it decided travels as the enums below, and text exists only for output.
+// The failure criteria of the orbit stepper: when local failure sets in (onset,
+// docs/theory.md#d-onset) and when the body has no quasi-static equilibrium any more (collapse,
+// docs/theory.md#d-collapse). The stepper decides with these; what it decided travels as the
+// enums below, and text exists only for output.
 #include "solver/equilibrium_problem.h"
 
 #include <optional>

@@ -2,7 +2,7 @@
 // The load ramp: raise the load factor of an equilibrium problem in increments, committing each
 // converged solve and halving the increment after a failed one. The orbit stepper ramps the full
 // load at the start distance with it, `roche solve` at its one distance, and the limit-load
-// tests and benchmarks search the collapse load with it (docs/run.md, docs/solver.md).
+// tests and benchmarks search the collapse load with it (docs/run.md#load-path).
 #include "solver/equilibrium_problem.h"
 
 #include <functional>

@@ -1,7 +1,7 @@
 #pragma once
-// The orbit stepper (docs/run.md): ramp the load at d0, step the orbit inward with adaptive
-// steps, detect local failure onset, and bracket global collapse by step halving. What counts as
-// onset and collapse is in solver/failure_criteria.h.
+// The orbit stepper (docs/run.md#load-path): ramp the load at d0, step the orbit inward with
+// adaptive steps, detect local failure onset, and bracket global collapse by step halving. What
+// counts as onset and collapse is in solver/failure_criteria.h.
 #include "solver/equilibrium_problem.h"
 #include "solver/failure_criteria.h"
 #include "solver/orbit_parameters.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The fixed factors of the orbit stepper's step control (docs/run.md, "Load path"). They are not
+// The fixed factors of the orbit stepper's step control (docs/run.md#load-path). They are not
 // user parameters: the user sets the step, its bounds, the target plastic growth and the collapse
 // tolerance in the Orbit section (solver/orbit_parameters.h); these shape how the stepper moves
 // between those bounds.
