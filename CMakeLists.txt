@@ -31,6 +31,8 @@ find_package(ZLIB REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# JSON for every file Roche writes or reads (Debian: nlohmann-json3-dev).
+find_package(nlohmann_json 3.10 REQUIRED)
 # Plots use Debian's python3 (python3-matplotlib, -numpy, -h5py), not whatever python3 is first
 # on PATH.
 find_program(ROCHE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -118,9 +118,10 @@ void AccuracyParameters::declare_parameters(dealii::ParameterHandler &prm) {
   prm.declare_entry(
       "Distance tolerance (%)", "0", dealii::Patterns::Double(0),
       "Target relative error of the collapse distance d_collapse [%]; 0 = off (Mesh/Element "
-      "size and Solver/Element degree as given). When > 0, 'roche run' chooses the element "
-      "degree and the element size from the error model of the speed-against-error study "
-      "(docs/performance.md), tightens 'Orbit/Collapse tolerance' and raises 'Orbit/Compliance "
+      "size and Solver/Element degree as given). When > 0, 'roche run' and 'roche solve' choose "
+      "the element degree and the element size from the error model of the speed-against-error "
+      "study "
+      "(docs/performance.md), tighten 'Orbit/Collapse tolerance' and raise 'Orbit/Compliance "
       "divergence factor' where their share of the tolerance requires it, overriding those four "
       "parameters, and reports the choice. A shape file gets P2 (the degree the real-shape "
       "error was measured with). d_onset converges more slowly than d_collapse "

@@ -123,24 +123,18 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
     width = std::max(width, std::string(row.label).size());
   out << "  " << std::string(width, ' ') << "   d [R1]     d [km]\n";
   for (const auto &row : rows) {
-    const Json *value = limits.find(row.key);
+    const auto value = limits.find(row.key);
     out << "  " << row.label << std::string(width - std::string(row.label).size(), ' ');
-    if (!value || value->is_null())
+    if (value == limits.end() || !value->is_number())
       out << "   none\n";
     else
-      out << fmt("%9.4f", value->as_number()) << fmt("%11.0f", value->as_number() * R) << "\n";
+      out << fmt("%9.4f", value->get<double>()) << fmt("%11.0f", value->get<double>() * R) << "\n";
   }
-  const Json *d_disrupt = limits.find("d_disrupt_RM");
-  const Json *status = limits.find("d_disrupt_status");
-  if (d_disrupt && d_disrupt->is_null() && status) {
-    // The status is a JSON string: print it without the quotes and the trailing newline.
-    std::string text = status->dump(0);
-    while (!text.empty() && (text.back() == '\n' || text.back() == '"'))
-      text.pop_back();
-    if (!text.empty() && text.front() == '"')
-      text.erase(text.begin());
-    out << "  d_disrupt: " << text << "\n";
-  }
+  const auto d_disrupt = limits.find("d_disrupt_RM");
+  const auto status = limits.find("d_disrupt_status");
+  if (d_disrupt != limits.end() && d_disrupt->is_null() && status != limits.end() &&
+      status->is_string())
+    out << "  d_disrupt: " << status->get<std::string>() << "\n";
 }
 
 } // namespace roche::app

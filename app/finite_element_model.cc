@@ -22,11 +22,21 @@ std::string describe_layered_body(const CaseLoads &case_loads, const solver::Pro
   return std::string(head) + "; density " + case_loads.density->describe() + "; " + tail;
 }
 
+FiniteElementSettings resolve_finite_element_settings(const CaseSetup &setup) {
+  FiniteElementSettings settings;
+  settings.mesh = setup.mesh;
+  settings.solver = setup.solver;
+  settings.orbit = setup.orbit;
+  settings.resolution = apply_accuracy_target(setup.accuracy, setup.system.shape, settings.mesh,
+                                              settings.solver, settings.orbit);
+  return settings;
+}
+
 std::unique_ptr<FiniteElementModel>
-build_finite_element_model(const CaseSystem &system, const mesh::MeshParameters &mesh_parameters,
-                           const solver::SolverParameters &solver_parameters,
+build_finite_element_model(const CaseSystem &system, const FiniteElementSettings &settings,
                            const CaseLoads &case_loads,
                            const std::filesystem::path &output_directory, MPI_Comm comm) {
+  const mesh::MeshParameters &mesh_parameters = settings.mesh;
   auto model = std::make_unique<FiniteElementModel>();
   model->mesh = mesh::build_or_load_mesh(
       system.shape, mesh_parameters, mesh::default_mesh_cache_directory(output_directory), comm);
@@ -54,7 +64,7 @@ build_finite_element_model(const CaseSystem &system, const mesh::MeshParameters 
     projection = solver::ellipsoid_projection(e[0], e[1], e[2]);
   }
   model->problem = std::make_unique<solver::FreeBodyProblem>(
-      comm, model->triangulation, solver_parameters, materials::make_stress_update(system.material),
+      comm, model->triangulation, settings.solver, materials::make_stress_update(system.material),
       body_loads, projection);
   return model;
 }

@@ -2,133 +2,110 @@
 
 #include "base/errors.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <stdexcept>
+#include <sstream>
 
 namespace roche::app {
 
-Json &Json::operator[](const std::string &key) {
-  if (type_ == Type::null)
-    type_ = Type::object;
-  for (auto &[k, v] : object_)
-    if (k == key)
-      return v;
-  object_.emplace_back(key, Json());
-  return object_.back().second;
-}
-
-double Json::as_number() const {
-  if (type_ != Type::number)
-    throw std::logic_error("JSON value is not a number");
-  return number_;
-}
-
-const Json *Json::find(const std::string &key) const {
-  for (const auto &[k, v] : object_)
-    if (k == key)
-      return &v;
-  return nullptr;
-}
-
-void Json::push_back(Json value) {
-  if (type_ == Type::null)
-    type_ = Type::array;
-  array_.push_back(std::move(value));
-}
-
 namespace {
-void escape(std::string &out, const std::string &s) {
-  out += '"';
-  for (const char c : s) {
-    switch (c) {
-    case '"':
-      out += "\\\"";
-      break;
-    case '\\':
-      out += "\\\\";
-      break;
-    case '\n':
-      out += "\\n";
-      break;
-    case '\t':
-      out += "\\t";
-      break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\u%04x", c);
-        out += buf;
-      } else {
-        out += c;
-      }
-    }
-  }
-  out += '"';
-}
-} // namespace
 
-void Json::dump_to(std::string &out, int indent, int depth) const {
+bool is_scalar(const Json &value) {
+  return !value.is_array() && !value.is_object();
+}
+
+// Ten significant digits: what every Roche JSON file has carried (enough for the tolerances
+// the results are computed to, and the digits do not churn between builds).
+void append_number(std::string &out, double value) {
+  if (!std::isfinite(value)) {
+    out += "null";
+    return;
+  }
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  out += buffer;
+}
+
+void append(std::string &out, const Json &value, int depth) {
+  constexpr int indent = 2;
   const std::string pad(static_cast<std::size_t>(indent * (depth + 1)), ' ');
   const std::string close_pad(static_cast<std::size_t>(indent * depth), ' ');
-  switch (type_) {
-  case Type::null:
-    out += "null";
+  switch (value.type()) {
+  case Json::value_t::number_float:
+    append_number(out, value.get<double>());
     break;
-  case Type::boolean:
-    out += boolean_ ? "true" : "false";
+  case Json::value_t::number_integer:
+  case Json::value_t::number_unsigned:
+    append_number(out, value.get<double>());
     break;
-  case Type::number:
-    if (!std::isfinite(number_)) {
-      out += "null";
-    } else {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.10g", number_);
-      out += buf;
-    }
+  case Json::value_t::string:
+    out += value.dump(-1, ' ', false, Json::error_handler_t::replace);
     break;
-  case Type::string:
-    escape(out, string_);
-    break;
-  case Type::array: {
+  case Json::value_t::array: {
     // Short arrays of scalars stay on one line: (a, b, c) triples read better that way.
-    bool scalars = array_.size() <= 8;
-    for (const auto &v : array_)
-      scalars = scalars && v.type_ != Type::array && v.type_ != Type::object;
+    bool scalars = value.size() <= 8;
+    for (const auto &v : value)
+      scalars = scalars && is_scalar(v);
     out += '[';
-    for (std::size_t i = 0; i < array_.size(); ++i) {
-      if (i)
+    bool first = true;
+    for (const auto &v : value) {
+      if (!first)
         out += scalars ? ", " : ",";
-      if (!scalars && indent)
+      first = false;
+      if (!scalars)
         out += "\n" + pad;
-      array_[i].dump_to(out, indent, depth + 1);
+      append(out, v, depth + 1);
     }
-    if (!scalars && indent && !array_.empty())
+    if (!scalars && !value.empty())
       out += "\n" + close_pad;
     out += ']';
     break;
   }
-  case Type::object:
+  case Json::value_t::object: {
     out += '{';
-    for (std::size_t i = 0; i < object_.size(); ++i) {
-      if (i)
+    bool first = true;
+    for (const auto &[key, v] : value.items()) {
+      if (!first)
         out += ',';
-      if (indent)
-        out += "\n" + pad;
-      escape(out, object_[i].first);
-      out += indent ? ": " : ":";
-      object_[i].second.dump_to(out, indent, depth + 1);
+      first = false;
+      out += "\n" + pad + Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ": ";
+      append(out, v, depth + 1);
     }
-    if (indent && !object_.empty())
+    if (!value.empty())
       out += "\n" + close_pad;
     out += '}';
     break;
   }
+  default: // null, boolean, discarded
+    out += value.is_boolean() ? (value.get<bool>() ? "true" : "false") : "null";
+    break;
+  }
 }
 
-std::string Json::dump(int indent) const {
+/// Depth first, in file order: the first value under `key` that `accept` takes.
+template <typename Accept>
+const Json *find_first(const Json &document, const std::string &key, const Accept &accept) {
+  if (document.is_object()) {
+    for (const auto &[k, v] : document.items()) {
+      if (k == key && accept(v))
+        return &v;
+      if (const Json *inner = find_first(v, key, accept))
+        return inner;
+    }
+  } else if (document.is_array()) {
+    for (const auto &v : document)
+      if (const Json *inner = find_first(v, key, accept))
+        return inner;
+  }
+  return nullptr;
+}
+
+} // namespace
+
+std::string to_text(const Json &value) {
   std::string out;
-  dump_to(out, indent, 0);
+  append(out, value, 0);
   out += '\n';
   return out;
 }
@@ -144,6 +121,43 @@ void write_file_atomically(const std::filesystem::path &path, const std::string 
       throw InputError("cannot write " + temporary.string());
   }
   std::filesystem::rename(temporary, path);
+}
+
+void write_json_file(const std::filesystem::path &path, const Json &value) {
+  write_file_atomically(path, to_text(value));
+}
+
+Json read_json_file(const std::filesystem::path &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return Json();
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    return Json();
+  try {
+    return Json::parse(text.str());
+  } catch (const Json::parse_error &error) {
+    throw InputError(path.string() + ": not valid JSON (" + error.what() + ")");
+  }
+}
+
+std::optional<double> find_number(const Json &document, const std::string &key) {
+  const Json *v = find_first(document, key, [](const Json &j) { return j.is_number(); });
+  return v ? std::optional<double>(v->get<double>()) : std::nullopt;
+}
+
+std::optional<std::pair<std::optional<double>, double>> find_bracket(const Json &document,
+                                                                     const std::string &key) {
+  const Json *v = find_first(document, key, [](const Json &j) {
+    return j.is_array() && j.size() == 2 && (j[0].is_number() || j[0].is_null()) &&
+           j[1].is_number();
+  });
+  if (!v)
+    return std::nullopt;
+  const std::optional<double> first =
+      (*v)[0].is_null() ? std::nullopt : std::optional<double>((*v)[0].get<double>());
+  return std::make_pair(first, (*v)[1].get<double>());
 }
 
 } // namespace roche::app

@@ -1,13 +1,11 @@
 #include "app/parameter_file.h"
 
+#include "app/json.h"
 #include "base/errors.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
-
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 
 #include <algorithm>
 #include <fstream>
@@ -130,21 +128,17 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
 
 namespace {
 
-using boost::property_tree::ptree;
-
 /// The declared parameters as deal.II writes them in JSON (name -> value, default_value,
 /// documentation, pattern_description), in declaration order.
-ptree parameter_tree(const dealii::ParameterHandler &prm) {
+Json parameter_tree(const dealii::ParameterHandler &prm) {
   std::stringstream json;
   prm.print_parameters(json, dealii::ParameterHandler::JSON |
                                  dealii::ParameterHandler::KeepDeclarationOrder);
-  ptree tree;
-  boost::property_tree::read_json(json, tree);
-  return tree;
+  return Json::parse(json.str());
 }
 
-bool is_entry(const ptree &node) {
-  return node.get_child_optional("default_value") && node.get_child_optional("pattern_description");
+bool is_entry(const Json &node) {
+  return node.is_object() && node.contains("default_value") && node.contains("pattern_description");
 }
 
 /// The allowed values of a pattern in words ("A floating point number v such that 0 <= v"),
@@ -176,24 +170,26 @@ void print_comment(const std::string &text, const std::string &indent, std::ostr
     out << indent << "# " << line << "\n";
 }
 
-void print_section(const ptree &section, const std::string &indent, std::ostream &out) {
+void print_section(const Json &section, const std::string &indent, std::ostream &out) {
+  if (!section.is_object())
+    return;
   std::size_t width = 0;
-  for (const auto &[name, node] : section)
+  for (const auto &[name, node] : section.items())
     if (is_entry(node))
       width = std::max(width, name.size());
   bool first = true;
-  for (const auto &[name, node] : section) {
+  for (const auto &[name, node] : section.items()) {
     if (!first)
       out << "\n";
     first = false;
     if (is_entry(node)) {
-      const std::string doc = node.get<std::string>("documentation", "");
+      const std::string doc = node.value("documentation", std::string());
       if (!doc.empty())
         print_comment(doc, indent, out);
-      print_comment("Allowed: " + allowed_values(node.get<std::string>("pattern_description")),
+      print_comment("Allowed: " + allowed_values(node.at("pattern_description").get<std::string>()),
                     indent, out);
       out << indent << "set " << name << std::string(width - name.size(), ' ') << " = "
-          << node.get<std::string>("default_value") << "\n";
+          << node.at("default_value").get<std::string>() << "\n";
     } else {
       out << indent << "subsection " << name << "\n";
       print_section(node, indent + "  ", out);
@@ -203,9 +199,11 @@ void print_section(const ptree &section, const std::string &indent, std::ostream
 }
 
 /// Every declared full name "Section/Subsection/Parameter".
-void collect_names(const ptree &section, const std::string &prefix,
+void collect_names(const Json &section, const std::string &prefix,
                    std::vector<std::string> &names) {
-  for (const auto &[name, node] : section) {
+  if (!section.is_object())
+    return;
+  for (const auto &[name, node] : section.items()) {
     if (is_entry(node))
       names.push_back(prefix + name);
     else

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -58,12 +57,14 @@ void run_children(std::vector<ChildRun> &children, unsigned jobs) {
     t.join();
 }
 
+namespace {
 std::string read_file(const std::filesystem::path &file) {
   std::ifstream in(file);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
+} // namespace
 
 std::string last_line(const std::filesystem::path &file) {
   std::istringstream in(read_file(file));
@@ -72,26 +73,6 @@ std::string last_line(const std::filesystem::path &file) {
     if (line.find_first_not_of(" \t\r") != std::string::npos)
       last = line;
   return last;
-}
-
-std::optional<double> json_number(const std::string &json, const std::string &key) {
-  std::smatch m;
-  if (std::regex_search(json, m, std::regex("\"" + key + "\": *(-?[0-9][0-9.eE+-]*)")))
-    return std::stod(m[1].str());
-  return std::nullopt;
-}
-
-std::optional<std::pair<std::optional<double>, double>> json_pair(const std::string &json,
-                                                                  const std::string &key) {
-  std::smatch m;
-  if (!std::regex_search(
-          json, m,
-          std::regex("\"" + key + "\": *\\[(null|-?[0-9][0-9.eE+-]*), *(-?[0-9][0-9.eE+-]*)\\]")))
-    return std::nullopt;
-  std::optional<double> first;
-  if (m[1].str() != "null")
-    first = std::stod(m[1].str());
-  return std::make_pair(first, std::stod(m[2].str()));
 }
 
 } // namespace roche::app

@@ -3,7 +3,6 @@
 // a child process `roche <command> --set ... --output DIR case.prm` with a clean environment (an
 // MPI-initialised parent must not leak its MPI variables into the children).
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,12 +19,5 @@ void run_children(std::vector<ChildRun> &children, unsigned jobs);
 
 /// The last non-empty line of a log file (the one-line error of a failed child).
 std::string last_line(const std::filesystem::path &file);
-
-/// A number, null or a two-number array stored under `key` in one of Roche's JSON files
-/// (flat lookup of the first occurrence; Roche writes these files itself).
-std::optional<double> json_number(const std::string &json, const std::string &key);
-std::optional<std::pair<std::optional<double>, double>> json_pair(const std::string &json,
-                                                                  const std::string &key);
-std::string read_file(const std::filesystem::path &file);
 
 } // namespace roche::app

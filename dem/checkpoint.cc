@@ -317,7 +317,7 @@ void put_protocol(Writer &w, const ProtocolState &s) {
   w.array(res.first_loss_positions);
   w.put(res.first_loss_region_angle[0]);
   w.put(res.first_loss_region_angle[1]);
-  w.text(res.stop_reason);
+  w.text(to_string(res.stop_reason));
   w.put(res.wall);
 }
 
@@ -347,7 +347,8 @@ ProtocolState get_protocol(Reader &r) {
   res.first_loss_positions = r.array<Vec3>();
   res.first_loss_region_angle[0] = r.get<double>();
   res.first_loss_region_angle[1] = r.get<double>();
-  res.stop_reason = r.text();
+  if (!stop_reason_from_string(r.text(), res.stop_reason))
+    r.malformed();
   res.wall = r.get<double>();
   if (res.records.size() != s.orbit)
     r.malformed();

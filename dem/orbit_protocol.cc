@@ -129,7 +129,7 @@ ProtocolResult OrbitProtocol::run() {
   const double wall_before = res.wall; // earlier segments
   auto wall = [&] { return wall_before + segment(); };
   auto &p = sys_.particles();
-  res.stop_reason.clear(); // a stop at the wall-clock or orbit limit is not final
+  res.stop_reason = StopReason::none; // a stop at the wall-clock or orbit limit is not final
   if (!st_.started)
     start();
 
@@ -146,11 +146,11 @@ ProtocolResult OrbitProtocol::run() {
         last_checkpoint = segment();
       }
       if (out_of_time) {
-        res.stop_reason = "wall-clock limit";
+        res.stop_reason = StopReason::wall_clock_limit;
         break;
       }
       if (last) {
-        res.stop_reason = "maximum number of orbits";
+        res.stop_reason = StopReason::maximum_orbits;
         break;
       }
     }
@@ -162,7 +162,7 @@ ProtocolResult OrbitProtocol::run() {
       const double d = st_.distance;
       const double next = d - (d > s_.switch_distance + 1e-9 ? s_.step_above : s_.step_below);
       if (next < s_.end_distance) {
-        res.stop_reason = "end distance reached";
+        res.stop_reason = StopReason::end_distance;
         break;
       }
       st_.distance = next;
@@ -243,13 +243,13 @@ ProtocolResult OrbitProtocol::run() {
     if (disrupted) {
       res.d_half_mass = d;
       res.t_half_mass = rec.time;
-      res.stop_reason = "half the mass lost";
+      res.stop_reason = StopReason::half_mass_lost;
       if (on_snapshot)
         on_snapshot("disruption", sys_, clump);
       break;
     }
     if (first_loss && s_.stop_at_first_loss) {
-      res.stop_reason = "first loss";
+      res.stop_reason = StopReason::first_loss;
       break;
     }
     st_.prev_moments = rec.moments;

@@ -13,6 +13,53 @@
 
 namespace roche::dem {
 
+/// Why the orbit protocol stopped. A run stopped at a limit (wall clock, number of orbits) is
+/// not finished and continues with --resume; the others are final.
+enum class StopReason {
+  none,             ///< still running (or not started)
+  wall_clock_limit, ///< DEM/Wall-clock limit (h)
+  maximum_orbits,   ///< DEM/Maximum orbits
+  end_distance,     ///< the next orbit would be inside DEM/End distance
+  half_mass_lost,   ///< disruption
+  first_loss,       ///< DEM/Stop at first loss
+};
+
+/// The words dem-summary.json and the checkpoint carry ("" for none).
+inline std::string to_string(StopReason reason) {
+  switch (reason) {
+  case StopReason::wall_clock_limit:
+    return "wall-clock limit";
+  case StopReason::maximum_orbits:
+    return "maximum number of orbits";
+  case StopReason::end_distance:
+    return "end distance reached";
+  case StopReason::half_mass_lost:
+    return "half the mass lost";
+  case StopReason::first_loss:
+    return "first loss";
+  case StopReason::none:
+    break;
+  }
+  return "";
+}
+
+/// The reason whose to_string() is `text`; false when no reason has that text.
+inline bool stop_reason_from_string(const std::string &text, StopReason &reason) {
+  for (const StopReason r :
+       {StopReason::none, StopReason::wall_clock_limit, StopReason::maximum_orbits,
+        StopReason::end_distance, StopReason::half_mass_lost, StopReason::first_loss})
+    if (to_string(r) == text) {
+      reason = r;
+      return true;
+    }
+  return false;
+}
+
+/// A stop at a limit: the run is not finished and can continue from its checkpoint.
+inline bool stopped_at_limit(StopReason reason) {
+  return reason == StopReason::wall_clock_limit || reason == StopReason::maximum_orbits;
+}
+
 struct OrbitRecord {
   unsigned orbit = 0;
   double time = 0;       ///< at the end of the orbit [s]
@@ -51,8 +98,8 @@ struct ProtocolResult {
   /// (x > 0: sub-primary, x < 0: anti-primary; NaN if none on that side) [deg].
   double first_loss_region_angle[2] = {std::numeric_limits<double>::quiet_NaN(),
                                        std::numeric_limits<double>::quiet_NaN()};
-  std::string stop_reason; ///< empty while the run can go on
-  double wall = 0;         ///< protocol wall-clock time, all segments [s]
+  StopReason stop_reason = StopReason::none; ///< none while the run can go on
+  double wall = 0;                           ///< protocol wall-clock time, all segments [s]
 };
 
 /// The protocol between two orbits. The orbit change decided at the end of an orbit (`shrink`)

@@ -1,6 +1,7 @@
 // roche analytic <case.prm>: the closed-form limits of the paper's Sect. 2 for the case's body.
 #include "app/analytic_report.h"
 #include "app/case_parameters.h"
+#include "app/case_setup.h"
 #include "app/command.h"
 
 #include <iostream>
@@ -25,13 +26,11 @@ public:
     declare_case_parameters(prm);
   }
   int run(const CommandContext &context) const override {
-    const auto system = load_case_system(*context.parameters, context.case_directory);
-    solver::OrbitParameters orbit;
-    orbit.parse_parameters(*context.parameters);
-    const Json limits = analytic_limits(system, orbit);
-    print_analytic_table(system, limits, std::cout);
+    const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+    const Json limits = analytic_limits(setup.system, setup.orbit);
+    print_analytic_table(setup.system, limits, std::cout);
     const auto file = context.output_directory / "analytic.json";
-    write_file_atomically(file, limits.dump());
+    write_json_file(file, limits);
     std::cout << "\nwrote " << file.string() << "\n";
     return 0;
   }

@@ -2,6 +2,7 @@
 #include "analytic/analytic_map.h"
 #include "analytic/roche_limits.h"
 #include "app/case_parameters.h"
+#include "app/case_setup.h"
 #include "app/case_system.h"
 #include "app/command.h"
 #include "app/json.h"
@@ -36,9 +37,9 @@ public:
     declare_case_parameters(prm);
   }
   int run(const CommandContext &context) const override {
-    const auto system = load_case_system(*context.parameters, context.case_directory);
-    OutputParameters output;
-    output.parse_parameters(*context.parameters);
+    const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+    const auto &system = setup.system;
+    const OutputParameters &output = setup.output;
     unsigned n = 200;
     if (context.has_option("points")) {
       n = static_cast<unsigned>(std::stoul(context.options.at("points")));

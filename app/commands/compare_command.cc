@@ -3,8 +3,10 @@
 // disruption (read from the case's output folder, written by run / surface / dem).
 #include "app/analytic_report.h"
 #include "app/case_parameters.h"
+#include "app/case_setup.h"
 #include "app/case_system.h"
 #include "app/command.h"
+#include "app/json.h"
 #include "app/subprocess_runner.h"
 
 #include <cstdio>
@@ -30,14 +32,14 @@ public:
     declare_case_parameters(prm);
   }
   int run(const CommandContext &context) const override {
-    const auto system = load_case_system(*context.parameters, context.case_directory);
-    solver::OrbitParameters orbit;
-    orbit.parse_parameters(*context.parameters);
-    const Json limits = analytic_limits(system, orbit);
+    const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+    const auto &system = setup.system;
+    const Json limits = analytic_limits(system, setup.orbit);
     const auto &dir = context.output_directory;
-    const std::string run = read_file(dir / "summary.json");
-    const std::string surface = read_file(dir / "surface.json");
-    const std::string dem = read_file(dir / "dem-summary.json");
+    // Null for a result not produced yet.
+    const Json run = read_json_file(dir / "summary.json");
+    const Json surface = read_json_file(dir / "surface.json");
+    const Json dem = read_json_file(dir / "dem-summary.json");
 
     struct Row {
       std::string source, quantity;
@@ -46,9 +48,10 @@ public:
     };
     std::vector<Row> rows;
     auto analytic_row = [&](const char *key, const char *what) {
-      const Json *v = limits.find(key);
+      const auto v = limits.find(key);
       rows.push_back({"analytic (DEEVE)", what,
-                      v && !v->is_null() ? std::optional<double>(v->as_number()) : std::nullopt,
+                      v != limits.end() && v->is_number() ? std::optional<double>(v->get<double>())
+                                                          : std::nullopt,
                       ""});
     };
     analytic_row("d_frl_RM", "fluid Roche limit");
@@ -57,25 +60,26 @@ public:
     analytic_row("d_disrupt_RM", "d_disrupt, Holsapple volume-averaged");
     analytic_row("d_rrl_rotating_RM", "rigid limit with rotation");
     analytic_row("d_rrl_RM", "classic rigid Roche limit");
-    const std::string missing_surface = surface.empty() && run.empty() ? "run `roche surface`" : "";
-    auto lift = json_number(surface, "d_lift_RM");
+    const std::string missing_surface =
+        surface.is_null() && run.is_null() ? "run `roche surface`" : "";
+    auto lift = find_number(surface, "d_lift_RM");
     if (!lift)
-      lift = json_number(run, "d_lift_RM");
+      lift = find_number(run, "d_lift_RM");
     rows.push_back({"surface (real shape)", "d_lift, rigid-body lift-off", lift, missing_surface});
-    const std::string missing_run = run.empty() ? "run `roche run`" : "";
+    const std::string missing_run = run.is_null() ? "run `roche run`" : "";
     rows.push_back(
-        {"FEM", "d_onset, plastic zone grows", json_number(run, "d_onset_RM"), missing_run});
-    const auto collapse = json_pair(run, "d_collapse_RM");
+        {"FEM", "d_onset, plastic zone grows", find_number(run, "d_onset_RM"), missing_run});
+    const auto collapse = find_bracket(run, "d_collapse_RM");
     rows.push_back({"FEM", "d_collapse, last converged", collapse ? collapse->first : std::nullopt,
                     missing_run});
     rows.push_back({"FEM", "d_collapse, first failed",
                     collapse ? std::optional<double>(collapse->second) : std::nullopt,
                     missing_run});
-    const std::string missing_dem = dem.empty() ? "run `roche dem`" : "";
+    const std::string missing_dem = dem.is_null() ? "run `roche dem`" : "";
     rows.push_back(
-        {"DEM", "first mass loss (stripping)", json_number(dem, "d_first_loss_RM"), missing_dem});
+        {"DEM", "first mass loss (stripping)", find_number(dem, "d_first_loss_RM"), missing_dem});
     rows.push_back(
-        {"DEM", "half mass lost (disruption)", json_number(dem, "d_half_mass_RM"), missing_dem});
+        {"DEM", "half mass lost (disruption)", find_number(dem, "d_half_mass_RM"), missing_dem});
 
     std::ostringstream csv;
     csv << "source,quantity,d_RM,note\n";
@@ -97,7 +101,7 @@ public:
       j.push_back(row);
     }
     write_file_atomically(dir / "compare.csv", csv.str());
-    write_file_atomically(dir / "compare.json", j.dump());
+    write_json_file(dir / "compare.json", j);
     std::cout << "\nwrote " << (dir / "compare.csv").string() << "\n";
     return 0;
   }

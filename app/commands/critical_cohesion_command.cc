@@ -3,10 +3,12 @@
 // the start orbit), beside Holsapple's volume-averaged C_crit(d).
 #include "analytic/holsapple.h"
 #include "app/case_parameters.h"
-#include "app/case_system.h"
+#include "app/case_setup.h"
 #include "app/command.h"
 #include "app/json.h"
 #include "app/subprocess_runner.h"
+#include "app/summaries/critical_cohesion_summary.h"
+#include "app/summaries/run_outcome.h"
 
 #include <cmath>
 #include <cstdio>
@@ -58,7 +60,8 @@ public:
 };
 
 int CriticalCohesionCommand::run(const CommandContext &context) const {
-  const auto system = load_case_system(*context.parameters, context.case_directory);
+  const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+  const auto &system = setup.system;
   const double R = system.primary.radius;
   const analytic::DruckerPragerCone cone{system.material.k_per_cohesion(),
                                          system.material.cone().s};
@@ -104,8 +107,8 @@ int CriticalCohesionCommand::run(const CommandContext &context) const {
       if (children[i].exit_code != 0)
         throw ComputationError("trial run " + folder.string() +
                                " failed: " + last_line(children[i].log));
-      const std::string json = read_file(folder / "summary.json");
-      survived.push_back(json.find("\"d_collapse_RM\": null") != std::string::npos ? 1 : 0);
+      survived.push_back(survived_without_collapse(read_json_file(folder / "summary.json")) ? 1
+                                                                                            : 0);
     }
     return survived;
   };
@@ -155,28 +158,19 @@ int CriticalCohesionCommand::run(const CommandContext &context) const {
     std::cout << "  bisection: " << which.size() << " distances still open" << std::endl;
   }
 
-  std::ostringstream csv;
-  csv << "d_RM,C_crit_FEM_kPa,C_crit_FEM_lower_kPa,C_crit_Holsapple_kPa\n";
-  Json rows = Json::array();
+  std::vector<CriticalCohesionRow> rows;
   std::cout << "\n   d [R1]   C_crit FEM [kPa]   (bracket)        Holsapple C_crit [kPa]\n";
   for (std::size_t i = 0; i < n; ++i) {
     char line[200];
     std::snprintf(line, sizeof line, "  %7.4f   %10.3f   [%7.3f, %7.3f]   %10.3f\n", distances[i],
                   hi[i], lo[i], hi[i], holsapple[i]);
     std::cout << line;
-    csv << distances[i] << "," << hi[i] << "," << lo[i] << "," << holsapple[i] << "\n";
-    Json row = Json::object();
-    row["d_RM"] = distances[i];
-    row["C_crit_FEM_kPa"] = hi[i];
-    row["C_crit_FEM_bracket_kPa"] = std::vector<double>{lo[i], hi[i]};
-    row["C_crit_Holsapple_kPa"] = holsapple[i];
-    rows.push_back(row);
+    rows.push_back({distances[i], lo[i], hi[i], holsapple[i]});
   }
-  write_file_atomically(context.output_directory / "critical-cohesion.csv", csv.str());
-  Json j = Json::object();
-  j["tolerance_kPa"] = tolerance_kPa;
-  j["rows"] = rows;
-  write_file_atomically(context.output_directory / "critical-cohesion.json", j.dump());
+  write_file_atomically(context.output_directory / "critical-cohesion.csv",
+                        critical_cohesion_csv(rows));
+  write_json_file(context.output_directory / "critical-cohesion.json",
+                  critical_cohesion_summary(tolerance_kPa, rows));
   return 0;
 }
 

@@ -1,13 +1,15 @@
-// roche dem <case.prm>: the soft-sphere DEM cross-check (issue 8, design.md §7, the paper's
+// roche dem <case.prm>: the soft-sphere DEM cross-check (issue 8, docs/dem.md, the paper's
 // Sect. 3.1): build a rubble pile of the case's shape and density, move it inward on circular
 // synchronous orbits with the paper's protocol, and report the stripping (first loss) and
 // disruption (half mass lost) distances.
 #include "analytic/roche_limits.h"
 #include "app/case_parameters.h"
+#include "app/case_setup.h"
 #include "app/case_system.h"
 #include "app/command.h"
 #include "app/json.h"
 #include "app/plotting.h"
+#include "app/summaries/dem_summary.h"
 #include "base/constants.h"
 #include "base/errors.h"
 #include "dem/checkpoint.h"
@@ -37,10 +39,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Json number_or_null(double v) {
-  return std::isfinite(v) ? Json(v) : Json();
-}
-
 /// Positions relative to the body, net accelerations (no contacts) and membership.
 void write_snapshot(const std::filesystem::path &file, const dem::DemSystem &sys,
                     const dem::Clump &clump) {
@@ -65,6 +63,186 @@ void write_snapshot(const std::filesystem::path &file, const dem::DemSystem &sys
         << ai.norm() << "\n";
   }
   write_file_atomically(file, csv.str());
+}
+
+/// The body as the pile builder sees it: the exact ellipsoid, or the shape model's surface.
+dem::PileShape pile_shape(const CaseSystem &system) {
+  if (system.shape.ellipsoid_semiaxes) {
+    const auto &s = *system.shape.ellipsoid_semiaxes;
+    return dem::PileShape::ellipsoid(s[0], s[1], s[2]);
+  }
+  return dem::PileShape::from_surface(system.shape.surface, system.shape.volume());
+}
+
+void print_header(const CaseSystem &system, int threads) {
+  std::cout << "DEM cross-check: " << system.body.name << " around " << system.primary.name << ", "
+            << threads << " thread(s)" << std::endl;
+  if (threads > 1 && !std::getenv("OMP_WAIT_POLICY"))
+    // The OpenMP runtime reads it at start-up, so it can only be suggested here.
+    std::cout << "note: if other jobs share the cores, run with OMP_WAIT_POLICY=passive: "
+                 "threads spinning at the end of each loop then take the cores their partners "
+                 "need (measured: 3-6x slower than 1 thread; docs/dem.md)"
+              << std::endl;
+}
+
+/// --resume: the checkpoint of a killed or stopped run, refused when it was written with other
+/// inputs. Without --resume an existing checkpoint is only mentioned (it is replaced at this
+/// run's first checkpoint) and an empty checkpoint is returned.
+dem::Checkpoint resume_checkpoint(bool resume, const std::filesystem::path &checkpoint_file,
+                                  const std::string &run_key, double R1, const std::string &unit) {
+  dem::Checkpoint checkpoint;
+  if (resume) {
+    checkpoint = dem::read_checkpoint(checkpoint_file);
+    const std::string mismatch = dem::key_mismatch(checkpoint.key, run_key);
+    if (!mismatch.empty())
+      throw InputError("--resume: " + checkpoint_file.string() +
+                       " was written with other inputs (" + mismatch +
+                       "); resume with the same case and parameters, or start afresh without "
+                       "--resume");
+    std::cout << "resuming from " << checkpoint_file.string() << ": " << checkpoint.protocol.orbit
+              << " orbits done, d = " << checkpoint.protocol.distance / R1 << " " << unit << ", "
+              << checkpoint.segments.size() << " earlier segment(s)" << std::endl;
+  } else if (std::filesystem::exists(checkpoint_file)) {
+    std::cout << "note: " << checkpoint_file.string()
+              << " exists; this run starts afresh and replaces it at its first checkpoint "
+                 "(continue the old run with --resume)"
+              << std::endl;
+  }
+  return checkpoint;
+}
+
+/// The pile: the checkpoint's when resuming, else DEM/Pile file when it was built from the same
+/// inputs (`key`), else built (and written there, if a file is named).
+dem::RubblePile obtain_pile(bool resume, const dem::Checkpoint &checkpoint,
+                            const dem::DemParameters &dp, const std::string &key,
+                            const dem::PileShape &shape,
+                            const dem::RubblePileSettings &pile_settings, bool &pile_loaded) {
+  std::optional<dem::RubblePile> cached;
+  if (!resume && !dp.pile_file.empty())
+    cached = dem::read_matching_pile(dp.pile_file, key);
+  pile_loaded = cached.has_value();
+  dem::RubblePile pile = resume        ? checkpoint.pile
+                         : pile_loaded ? std::move(*cached)
+                                       : dem::build_rubble_pile(shape, pile_settings);
+  if (pile_loaded)
+    std::cout << "rubble pile read from " << dp.pile_file << ": " << pile.particles.size()
+              << " particles" << std::endl;
+  else if (!resume && !dp.pile_file.empty())
+    dem::write_pile(dp.pile_file, pile, key);
+  return pile;
+}
+
+/// The stored self-gravity field is reused for refresh x dt seconds; the stripping distance
+/// shifts outward once that exceeds ~150-300 s (docs/dem.md, Performance).
+void warn_gravity_age(const dem::DemParameters &dp, const dem::RubblePile &pile) {
+  const double age = dp.gravity_refresh * pile.scales.time_step;
+  if (age > 100)
+    std::cout << "note: self-gravity is refreshed every " << dp.gravity_refresh
+              << " steps = " << age
+              << " s; stripping distances shift outward beyond ~150 s (docs/dem.md): "
+                 "consider DEM/Gravity refresh interval (steps) <= "
+              << static_cast<unsigned>(100 / pile.scales.time_step) << std::endl;
+}
+
+/// dem-steps.csv: one row per orbit, flushed as it goes.
+class DemStepsLog {
+public:
+  DemStepsLog(const std::filesystem::path &file, double R1)
+      : steps_(file)
+      , R1_(R1) {
+    steps_ << "orbit,time_s,d_RM,d_km,period_s,steps,bound_mass_kg,lost_mass_kg,lost_fraction,"
+              "n_bound,n_removed,mean_contact_number,I1_kg_m2,I2_kg_m2,I3_kg_m2,"
+              "max_moment_change,event,quiet_orbits,shrink,wall_s\n";
+    steps_.precision(10);
+  }
+  void add(const dem::OrbitRecord &r, double M0) {
+    steps_ << r.orbit << "," << r.time << "," << r.distance / R1_ << "," << r.distance / 1e3 << ","
+           << r.period << "," << r.steps << "," << r.bound_mass << "," << r.lost_mass << ","
+           << r.lost_mass / M0 << "," << r.n_bound << "," << r.n_removed << ","
+           << r.mean_contact_number << "," << r.moments[0] << "," << r.moments[1] << ","
+           << r.moments[2] << "," << r.max_moment_change << "," << int(r.event) << "," << r.quiet
+           << "," << int(r.shrink) << "," << r.wall << "\n";
+  }
+  void flush() { steps_.flush(); }
+
+private:
+  std::ofstream steps_;
+  double R1_;
+};
+
+/// Debris: osculating elements of every particle about the primary.
+void write_debris(const std::filesystem::path &file, const dem::DemSystem &sys,
+                  double linking_factor, double R1) {
+  const auto &p = sys.particles();
+  const auto clump = dem::largest_clump(p, linking_factor);
+  std::ostringstream csv;
+  csv << "id,radius_m,mass_kg,bound,a_km,a_RM,e\n";
+  csv.precision(10);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.alive[i])
+      continue;
+    const auto el = dem::orbital_elements(sys.frame(), p.x[i], p.v[i]);
+    csv << i << "," << p.radius[i] << "," << p.mass[i] << "," << int(clump.is_member[i]) << ","
+        << el.semimajor_axis / 1e3 << "," << el.semimajor_axis / R1 << "," << el.eccentricity
+        << "\n";
+  }
+  write_file_atomically(file, csv.str());
+}
+
+void print_orbit(const dem::OrbitRecord &r, double M0, double R1, const std::string &unit) {
+  std::printf("orbit %4u  d = %.4f %s  t = %8.2f d  bound %6u  lost %.4f  Nc %.3f  dI %.1e%s"
+              "  (%.0f s)\n",
+              r.orbit, r.distance / R1, unit.c_str(), r.time / 86400, r.n_bound, r.lost_mass / M0,
+              r.mean_contact_number, r.max_moment_change, r.event ? "  hold" : "", r.wall);
+  std::fflush(stdout);
+}
+
+void print_outcome(const CaseSystem &system, const dem::DemSystem &sys, const dem::RubblePile &pile,
+                   const dem::ProtocolResult &result, const std::vector<dem::RunSegment> &segments,
+                   const std::filesystem::path &checkpoint_file, const std::string &unit) {
+  const double R1 = system.primary.radius;
+  const double d_strip = analytic::strip_distance(system.ellipsoid);
+  std::printf("\nDEM %s: %zu particles, packing %.3f, contact number %.2f\n",
+              system.body.name.c_str(), sys.particles().size(), pile.packing_fraction,
+              pile.mean_contact_number);
+  std::printf("  first loss (stripping)   d = %s %s\n",
+              std::isfinite(result.d_first_loss) ? std::to_string(result.d_first_loss / R1).c_str()
+                                                 : "not reached",
+              unit.c_str());
+  std::printf("  half mass lost (disrupt) d = %s %s\n",
+              std::isfinite(result.d_half_mass) ? std::to_string(result.d_half_mass / R1).c_str()
+                                                : "not reached",
+              unit.c_str());
+  double wall = 0;
+  for (const auto &s : segments)
+    wall += s.wall;
+  std::printf("  d_strip (DEEVE, paper Eq. 16) = %.4f %s; stop: %s; %.0f s", d_strip / R1,
+              unit.c_str(), dem::to_string(result.stop_reason).c_str(), wall);
+  if (segments.size() > 1)
+    std::printf(" in %zu segments (this one %.0f s)", segments.size(), segments.back().wall);
+  std::printf("\n");
+  if (dem::stopped_at_limit(result.stop_reason))
+    std::printf("  continue with: roche dem --resume (checkpoint %s)\n",
+                checkpoint_file.string().c_str());
+}
+
+void draw_pictures(const CaseSystem &system, const dem::ProtocolResult &result,
+                   const std::vector<std::string> &snapshots, const std::filesystem::path &out,
+                   const std::string &unit) {
+  const double R1 = system.primary.radius;
+  const double d_strip = analytic::strip_distance(system.ellipsoid);
+  const std::string title = system.body.name + " around " + system.primary.name;
+  run_plot_script("dem_mass_loss.py",
+                  {(out / "dem-steps.csv").string(), (out / "dem-mass-loss.png").string(),
+                   std::to_string(d_strip / R1), title, unit});
+  run_plot_script("dem_debris.py",
+                  {(out / "debris.csv").string(), (out / "dem-debris.png").string(),
+                   std::to_string(result.d_half_mass / R1), title, unit});
+  for (const auto &tag : snapshots)
+    run_plot_script("dem_snapshot.py",
+                    {(out / ("dem-snapshot-" + tag + ".csv")).string(),
+                     (out / ("dem-snapshot-" + tag + ".png")).string(),
+                     title + ", " + (tag == "first_loss" ? "first loss" : "disruption")});
 }
 
 } // namespace
@@ -100,363 +278,128 @@ public:
              "the output folder"}};
   }
 
-  int run(const CommandContext &context) const override {
-    const auto t_start = std::chrono::steady_clock::now();
-    auto &prm = *context.parameters;
-    const auto system = load_case_system(prm, context.case_directory);
-    dem::DemParameters dp;
-    dp.parse_parameters(prm);
-    if (dp.threads > 0)
-      omp_set_num_threads(static_cast<int>(dp.threads));
-    const int threads = omp_get_max_threads();
-    const double R1 = system.primary.radius;
-    const auto &out = context.output_directory;
-    const bool resume = context.has_option("resume");
-    const auto checkpoint_file = out / "dem-checkpoint.bin";
-    if (resume && !std::filesystem::exists(checkpoint_file))
-      throw InputError("--resume: no checkpoint in " + out.string() + " (dem-checkpoint.bin)");
-    const std::string unit =
-        system.primary.name.empty() ? "R1" : "R_" + system.primary.name.substr(0, 1);
-
-    // The body.
-    dem::PileShape shape;
-    if (system.shape.ellipsoid_semiaxes) {
-      const auto &s = *system.shape.ellipsoid_semiaxes;
-      shape = dem::PileShape::ellipsoid(s[0], s[1], s[2]);
-    } else {
-      shape = dem::PileShape::from_surface(system.shape.surface, system.shape.volume());
-    }
-    auto pile_settings = dp.pile_settings(system.body.density);
-    pile_settings.log = [](const std::string &m) { std::cout << m << std::endl; };
-    std::cout << "DEM cross-check: " << system.body.name << " around " << system.primary.name
-              << ", " << threads << " thread(s)" << std::endl;
-    if (threads > 1 && !std::getenv("OMP_WAIT_POLICY"))
-      // The OpenMP runtime reads it at start-up, so it can only be suggested here.
-      std::cout << "note: if other jobs share the cores, run with OMP_WAIT_POLICY=passive: "
-                   "threads spinning at the end of each loop then take the cores their partners "
-                   "need (measured: 3-6x slower than 1 thread; docs/dem.md)"
-                << std::endl;
-    // The pile: from DEM/Pile file when it was built from the same inputs, else built (and
-    // written there, if a file is named).
-    const std::string shape_name =
-        (system.shape.ellipsoid_semiaxes ? std::string("ellipsoid") : system.shape.surface.source) +
-        " volume=" + std::to_string(shape.volume);
-    const std::string key = dem::pile_key(pile_settings, shape_name);
-    dem::IntegratorSettings is;
-    is.gravity = dp.gravity;
-    is.gravity_refresh = dp.gravity_refresh;
-    is.collision_radius = dp.collision_radius * shape.bounding_radius();
-    auto ps = dp.protocol_settings(system.primary.GM, R1);
-    const std::string run_key = dem::checkpoint_key(key, ps, is);
-
-    // A resumed run takes everything from the checkpoint (the pile is neither built nor read).
-    dem::Checkpoint checkpoint;
-    if (resume) {
-      checkpoint = dem::read_checkpoint(checkpoint_file);
-      const std::string mismatch = dem::key_mismatch(checkpoint.key, run_key);
-      if (!mismatch.empty())
-        throw InputError("--resume: " + checkpoint_file.string() +
-                         " was written with other inputs (" + mismatch +
-                         "); resume with the same case and parameters, or start afresh without "
-                         "--resume");
-      std::cout << "resuming from " << checkpoint_file.string() << ": " << checkpoint.protocol.orbit
-                << " orbits done, d = " << checkpoint.protocol.distance / R1 << " " << unit << ", "
-                << checkpoint.segments.size() << " earlier segment(s)" << std::endl;
-    } else if (std::filesystem::exists(checkpoint_file)) {
-      std::cout << "note: " << checkpoint_file.string()
-                << " exists; this run starts afresh and replaces it at its first checkpoint "
-                   "(continue the old run with --resume)"
-                << std::endl;
-    }
-    std::optional<dem::RubblePile> cached;
-    if (!resume && !dp.pile_file.empty())
-      cached = dem::read_matching_pile(dp.pile_file, key);
-    const bool pile_loaded = cached.has_value();
-    const dem::RubblePile pile = resume        ? checkpoint.pile
-                                 : pile_loaded ? std::move(*cached)
-                                               : dem::build_rubble_pile(shape, pile_settings);
-    if (pile_loaded)
-      std::cout << "rubble pile read from " << dp.pile_file << ": " << pile.particles.size()
-                << " particles" << std::endl;
-    else if (!resume && !dp.pile_file.empty())
-      dem::write_pile(dp.pile_file, pile, key);
-
-    dem::ContactParameters material = dp.contact;
-    material.normal_stiffness = pile.scales.normal_stiffness;
-    is.time_step = pile.scales.time_step;
-    dem::DemSystem sys(resume ? checkpoint.system.particles : pile.particles, material, is);
-    if (resume)
-      sys.restore(std::move(checkpoint.system));
-    {
-      // The stored self-gravity field is reused for refresh x dt seconds; the stripping
-      // distance shifts outward once that exceeds ~150-300 s (docs/dem.md, Performance).
-      const double age = dp.gravity_refresh * pile.scales.time_step;
-      if (age > 100)
-        std::cout << "note: self-gravity is refreshed every " << dp.gravity_refresh
-                  << " steps = " << age
-                  << " s; stripping distances shift outward beyond ~150 s (docs/dem.md): "
-                     "consider DEM/Gravity refresh interval (steps) <= "
-                  << static_cast<unsigned>(100 / pile.scales.time_step) << std::endl;
-    }
-    ps.max_time_step = pile.scales.time_step;
-    dem::OrbitProtocol protocol(sys, ps);
-    if (resume)
-      protocol.restore(std::move(checkpoint.protocol));
-    const unsigned orbits_before = protocol.state().orbit;
-    // Wall time and orbits of each invocation: the earlier ones (up to their last checkpoint)
-    // and this one so far.
-    const std::vector<dem::RunSegment> earlier = checkpoint.segments;
-    const auto segments = [&] {
-      auto all = earlier;
-      all.push_back({seconds_since(t_start), protocol.state().orbit - orbits_before});
-      return all;
-    };
-
-    const double d_strip = analytic::strip_distance(system.ellipsoid);
-    Json summary = Json::object();
-    summary["complete"] = false;
-    summary["body"] = system.body.name;
-    summary["primary"] = system.primary.name;
-    summary["shape"] = system.shape.surface.source;
-    summary["d_first_loss_RM"] = Json();
-    summary["d_half_mass_RM"] = Json();
-    summary["n_particles"] = static_cast<unsigned long>(sys.particles().size());
-    summary["wall_s"] = 0.0;
-    summary["resumed"] = resume;
-    summary["threads"] = threads;
-    summary["d_strip_deeve_RM"] = d_strip / R1;
-    Json inputs = Json::object();
-    inputs["bulk_density_kg_m3"] = system.body.density;
-    inputs["body_volume_km3"] = shape.volume / 1e9;
-    inputs["particle_count_target"] = dp.particle_count;
-    inputs["minimum_radius_m"] = pile.minimum_radius;
-    inputs["size_ratio"] = dp.size_ratio;
-    inputs["size_distribution_index"] = dp.size_index;
-    inputs["normal_restitution"] = dp.contact.normal_restitution;
-    inputs["tangential_restitution"] = dp.contact.tangential_restitution;
-    inputs["static_friction"] = dp.contact.static_friction;
-    inputs["rolling_friction"] = dp.contact.rolling_friction;
-    inputs["twisting_friction"] = dp.contact.twisting_friction;
-    inputs["shape_parameter"] = dp.contact.shape_parameter;
-    inputs["interparticle_cohesion_Pa"] = dp.contact.cohesion;
-    inputs["max_overlap_fraction"] = dp.max_overlap;
-    inputs["steps_per_contact"] = dp.steps_per_contact;
-    inputs["gravity_method"] = dem::to_string(dp.gravity.method);
-    inputs["opening_angle"] = dp.gravity.opening_angle;
-    inputs["multipole_order"] = dp.gravity.multipole_order;
-    inputs["gravity_refresh_steps"] = dp.gravity_refresh;
-    inputs["start_distance_RM"] = dp.start_distance;
-    inputs["end_distance_RM"] = dp.end_distance;
-    inputs["switch_distance_RM"] = dp.switch_distance;
-    inputs["step_above_switch_km"] = dp.step_above / 1e3;
-    inputs["step_below_switch_km"] = dp.step_below / 1e3;
-    inputs["orbits_to_hold"] = dp.hold_orbits;
-    inputs["moment_of_inertia_change"] = dp.inertia_change;
-    inputs["lost_mass_fraction_at_disruption"] = dp.stop_lost_fraction;
-    inputs["clump_linking_factor"] = dp.linking_factor;
-    inputs["seed"] = static_cast<unsigned long>(dp.seed);
-    inputs["stop_at_first_loss"] = dp.stop_at_first_loss;
-    inputs["pile_file"] = dp.pile_file;
-    summary["inputs"] = inputs;
-    Json built = Json::object();
-    built["packing_fraction"] = pile.packing_fraction;
-    built["mean_contact_number"] = pile.mean_contact_number;
-    built["settled_sphere_particles"] = pile.settling_particles;
-    built["settled_sphere_interior_packing"] = pile.sphere_packing_fraction;
-    built["settled_sphere_interior_contact_number"] = pile.sphere_contact_number;
-    built["particle_density_kg_m3"] = pile.particle_density;
-    built["central_pressure_Pa"] = pile.scales.central_pressure;
-    built["normal_stiffness_N_m"] = pile.scales.normal_stiffness;
-    built["contact_duration_s"] = pile.scales.contact_duration;
-    built["time_step_s"] = pile.scales.time_step;
-    built["build_s"] = pile.build_seconds;
-    built["loaded_from_file"] = pile_loaded;
-    built["gravity_field_age_s"] = dp.gravity_refresh * pile.scales.time_step;
-    summary["rubble_pile"] = built;
-    const auto write_summary = [&] {
-      // Summed over the invocations (a resumed run: each up to its last checkpoint).
-      double wall = 0;
-      Json list = Json::array();
-      for (const auto &s : segments()) {
-        wall += s.wall;
-        Json j = Json::object();
-        j["wall_s"] = s.wall;
-        j["orbits"] = s.orbits;
-        list.push_back(j);
-      }
-      summary["wall_s"] = wall;
-      summary["segments"] = list;
-      write_file_atomically(out / "dem-summary.json", summary.dump());
-    };
-
-    // One row per orbit. A resumed run rewrites the rows of the checkpoint's records (rows the
-    // killed run wrote after its last checkpoint are dropped: they are computed again).
-    std::ofstream steps(out / "dem-steps.csv");
-    steps << "orbit,time_s,d_RM,d_km,period_s,steps,bound_mass_kg,lost_mass_kg,lost_fraction,"
-             "n_bound,n_removed,mean_contact_number,I1_kg_m2,I2_kg_m2,I3_kg_m2,"
-             "max_moment_change,event,quiet_orbits,shrink,wall_s\n";
-    steps.precision(10);
-    const auto write_row = [&](const dem::OrbitRecord &r) {
-      const double M0 = protocol.state().result.initial_mass;
-      steps << r.orbit << "," << r.time << "," << r.distance / R1 << "," << r.distance / 1e3 << ","
-            << r.period << "," << r.steps << "," << r.bound_mass << "," << r.lost_mass << ","
-            << r.lost_mass / M0 << "," << r.n_bound << "," << r.n_removed << ","
-            << r.mean_contact_number << "," << r.moments[0] << "," << r.moments[1] << ","
-            << r.moments[2] << "," << r.max_moment_change << "," << int(r.event) << "," << r.quiet
-            << "," << int(r.shrink) << "," << r.wall << "\n";
-    };
-    std::vector<std::string> snapshots;
-    if (resume) {
-      const auto &res = protocol.state().result;
-      for (const auto &r : res.records)
-        write_row(r);
-      if (!res.records.empty()) {
-        const auto &r = res.records.back();
-        summary["orbits"] = r.orbit;
-        summary["last_distance_RM"] = r.distance / R1;
-        summary["lost_fraction"] = r.lost_mass / res.initial_mass;
-      }
-      if (std::isfinite(res.d_first_loss)) {
-        summary["d_first_loss_RM"] = res.d_first_loss / R1;
-        if (std::filesystem::exists(out / "dem-snapshot-first_loss.csv"))
-          snapshots.push_back("first_loss");
-      }
-    }
-    steps.flush();
-    write_summary();
-
-    protocol.on_orbit = [&](const dem::OrbitRecord &r) {
-      const double M0 = protocol.state().result.initial_mass;
-      write_row(r);
-      steps.flush();
-      std::printf("orbit %4u  d = %.4f %s  t = %8.2f d  bound %6u  lost %.4f  Nc %.3f  dI %.1e%s"
-                  "  (%.0f s)\n",
-                  r.orbit, r.distance / R1, unit.c_str(), r.time / 86400, r.n_bound,
-                  r.lost_mass / M0, r.mean_contact_number, r.max_moment_change,
-                  r.event ? "  hold" : "", r.wall);
-      std::fflush(stdout);
-      summary["orbits"] = r.orbit;
-      summary["last_distance_RM"] = r.distance / R1;
-      summary["lost_fraction"] = r.lost_mass / M0;
-      write_summary();
-    };
-    protocol.on_snapshot = [&](const std::string &tag, const dem::DemSystem &s,
-                               const dem::Clump &clump) {
-      const std::string file = "dem-snapshot-" + tag + ".csv";
-      write_snapshot(out / file, s, clump);
-      snapshots.push_back(tag);
-      if (tag == "first_loss")
-        summary["d_first_loss_RM"] = s.frame().distance / R1;
-      write_summary();
-    };
-    protocol.on_checkpoint = [&] {
-      dem::Checkpoint c;
-      c.key = run_key;
-      c.pile = pile;
-      c.pile.particles = dem::Particles{}; // the system holds them
-      c.system = sys.state();
-      c.protocol = protocol.state();
-      c.segments = segments();
-      dem::write_checkpoint(checkpoint_file, c);
-      std::printf("checkpoint after orbit %u written (%s)\n", c.protocol.orbit,
-                  checkpoint_file.filename().string().c_str());
-      std::fflush(stdout);
-    };
-    const auto result = protocol.run();
-
-    // Debris: osculating elements of every particle about the primary.
-    {
-      const auto &p = sys.particles();
-      const auto clump = dem::largest_clump(p, dp.linking_factor);
-      std::ostringstream csv;
-      csv << "id,radius_m,mass_kg,bound,a_km,a_RM,e\n";
-      csv.precision(10);
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!p.alive[i])
-          continue;
-        const auto el = dem::orbital_elements(sys.frame(), p.x[i], p.v[i]);
-        csv << i << "," << p.radius[i] << "," << p.mass[i] << "," << int(clump.is_member[i]) << ","
-            << el.semimajor_axis / 1e3 << "," << el.semimajor_axis / R1 << "," << el.eccentricity
-            << "\n";
-      }
-      write_file_atomically(out / "debris.csv", csv.str());
-    }
-    summary["complete"] = true;
-    summary["d_first_loss_RM"] = number_or_null(result.d_first_loss / R1);
-    summary["d_half_mass_RM"] = number_or_null(result.d_half_mass / R1);
-    summary["t_first_loss_days"] = number_or_null(result.t_first_loss / 86400);
-    summary["t_half_mass_days"] = number_or_null(result.t_half_mass / 86400);
-    summary["first_loss_angles_deg"] = result.first_loss_angles;
-    summary["first_loss_region_angle_deg"] =
-        std::array<Json, 2>{number_or_null(result.first_loss_region_angle[0]),
-                            number_or_null(result.first_loss_region_angle[1])};
-    summary["initial_contact_number"] = result.initial_contact_number;
-    summary["stop_reason"] = result.stop_reason;
-    summary["orbits"] = static_cast<unsigned long>(result.records.size());
-    summary["protocol_wall_s"] = result.wall;
-    {
-      // Where the protocol's time went (thread CPU seconds per phase, dem/step_profile.h).
-      const auto &pr = sys.profile();
-      Json prof = Json::object();
-      prof["steps"] = static_cast<unsigned long>(pr.steps);
-      prof["gravity_evaluations"] = static_cast<unsigned long>(pr.gravity_evaluations);
-      prof["list_rebuilds"] = static_cast<unsigned long>(pr.rebuilds);
-      prof["neighbours_s"] = pr.neighbours;
-      prof["contacts_s"] = pr.contacts;
-      prof["gather_s"] = pr.gather;
-      prof["gravity_build_s"] = pr.gravity_build;
-      prof["gravity_walk_s"] = pr.gravity_walk;
-      prof["integration_s"] = pr.integration;
-      prof["total_s"] = pr.total();
-      summary["step_profile"] = prof;
-    }
-    write_summary();
-
-    std::printf("\nDEM %s: %zu particles, packing %.3f, contact number %.2f\n",
-                system.body.name.c_str(), sys.particles().size(), pile.packing_fraction,
-                pile.mean_contact_number);
-    std::printf("  first loss (stripping)   d = %s %s\n",
-                std::isfinite(result.d_first_loss)
-                    ? std::to_string(result.d_first_loss / R1).c_str()
-                    : "not reached",
-                unit.c_str());
-    std::printf("  half mass lost (disrupt) d = %s %s\n",
-                std::isfinite(result.d_half_mass) ? std::to_string(result.d_half_mass / R1).c_str()
-                                                  : "not reached",
-                unit.c_str());
-    const auto all = segments();
-    double wall = 0;
-    for (const auto &s : all)
-      wall += s.wall;
-    std::printf("  d_strip (DEEVE, paper Eq. 16) = %.4f %s; stop: %s; %.0f s", d_strip / R1,
-                unit.c_str(), result.stop_reason.c_str(), wall);
-    if (all.size() > 1)
-      std::printf(" in %zu segments (this one %.0f s)", all.size(), all.back().wall);
-    std::printf("\n");
-    if (result.stop_reason == "wall-clock limit" ||
-        result.stop_reason == "maximum number of orbits")
-      std::printf("  continue with: roche dem --resume (checkpoint %s)\n",
-                  checkpoint_file.string().c_str());
-
-    if (!context.has_option("no-plots")) {
-      const std::string title = system.body.name + " around " + system.primary.name;
-      run_plot_script("dem_mass_loss.py",
-                      {(out / "dem-steps.csv").string(), (out / "dem-mass-loss.png").string(),
-                       std::to_string(d_strip / R1), title, unit});
-      run_plot_script("dem_debris.py",
-                      {(out / "debris.csv").string(), (out / "dem-debris.png").string(),
-                       std::to_string(result.d_half_mass / R1), title, unit});
-      for (const auto &tag : snapshots)
-        run_plot_script("dem_snapshot.py",
-                        {(out / ("dem-snapshot-" + tag + ".csv")).string(),
-                         (out / ("dem-snapshot-" + tag + ".png")).string(),
-                         title + ", " + (tag == "first_loss" ? "first loss" : "disruption")});
-    }
-    std::cout << "wrote " << (out / "dem-summary.json").string() << ", dem-steps.csv, debris.csv"
-              << std::endl;
-    return 0;
-  }
+  int run(const CommandContext &context) const override;
 };
+
+int DemCommand::run(const CommandContext &context) const {
+  const auto t_start = std::chrono::steady_clock::now();
+  const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+  const auto &system = setup.system;
+  const dem::DemParameters &dp = setup.dem;
+  if (dp.threads > 0)
+    omp_set_num_threads(static_cast<int>(dp.threads));
+  const int threads = omp_get_max_threads();
+  const double R1 = system.primary.radius;
+  const auto &out = context.output_directory;
+  const bool resume = context.has_option("resume");
+  const auto checkpoint_file = out / "dem-checkpoint.bin";
+  if (resume && !std::filesystem::exists(checkpoint_file))
+    throw InputError("--resume: no checkpoint in " + out.string() + " (dem-checkpoint.bin)");
+  const std::string unit =
+      system.primary.name.empty() ? "R1" : "R_" + system.primary.name.substr(0, 1);
+
+  const dem::PileShape shape = pile_shape(system);
+  auto pile_settings = dp.pile_settings(system.body.density);
+  pile_settings.log = [](const std::string &m) { std::cout << m << std::endl; };
+  print_header(system, threads);
+  // The keys of the pile's and the run's inputs (DEM/Pile file and the checkpoint carry them).
+  const std::string shape_name =
+      (system.shape.ellipsoid_semiaxes ? std::string("ellipsoid") : system.shape.surface.source) +
+      " volume=" + std::to_string(shape.volume);
+  const std::string key = dem::pile_key(pile_settings, shape_name);
+  dem::IntegratorSettings is;
+  is.gravity = dp.gravity;
+  is.gravity_refresh = dp.gravity_refresh;
+  is.collision_radius = dp.collision_radius * shape.bounding_radius();
+  auto ps = dp.protocol_settings(system.primary.GM, R1);
+  const std::string run_key = dem::checkpoint_key(key, ps, is);
+
+  // A resumed run takes everything from the checkpoint (the pile is neither built nor read).
+  dem::Checkpoint checkpoint = resume_checkpoint(resume, checkpoint_file, run_key, R1, unit);
+  bool pile_loaded = false;
+  const dem::RubblePile pile =
+      obtain_pile(resume, checkpoint, dp, key, shape, pile_settings, pile_loaded);
+
+  dem::ContactParameters material = dp.contact;
+  material.normal_stiffness = pile.scales.normal_stiffness;
+  is.time_step = pile.scales.time_step;
+  dem::DemSystem sys(resume ? checkpoint.system.particles : pile.particles, material, is);
+  if (resume)
+    sys.restore(std::move(checkpoint.system));
+  warn_gravity_age(dp, pile);
+  ps.max_time_step = pile.scales.time_step;
+  dem::OrbitProtocol protocol(sys, ps);
+  if (resume)
+    protocol.restore(std::move(checkpoint.protocol));
+  const unsigned orbits_before = protocol.state().orbit;
+  // Wall time and orbits of each invocation: the earlier ones (up to their last checkpoint)
+  // and this one so far.
+  const std::vector<dem::RunSegment> earlier = checkpoint.segments;
+  const auto segments = [&] {
+    auto all = earlier;
+    all.push_back({seconds_since(t_start), protocol.state().orbit - orbits_before});
+    return all;
+  };
+
+  DemSummary summary(system, dp, pile, shape.volume, sys.particles().size(), resume, pile_loaded,
+                     threads);
+  const auto summary_file = out / "dem-summary.json";
+  // One row per orbit. A resumed run rewrites the rows of the checkpoint's records (rows the
+  // killed run wrote after its last checkpoint are dropped: they are computed again).
+  DemStepsLog steps(out / "dem-steps.csv", R1);
+  std::vector<std::string> snapshots;
+  if (resume) {
+    const auto &res = protocol.state().result;
+    for (const auto &r : res.records)
+      steps.add(r, res.initial_mass);
+    summary.restore(res);
+    if (std::isfinite(res.d_first_loss) &&
+        std::filesystem::exists(out / "dem-snapshot-first_loss.csv"))
+      snapshots.push_back("first_loss");
+  }
+  steps.flush();
+  summary.write(summary_file, segments());
+
+  protocol.on_orbit = [&](const dem::OrbitRecord &r) {
+    const double M0 = protocol.state().result.initial_mass;
+    steps.add(r, M0);
+    steps.flush();
+    print_orbit(r, M0, R1, unit);
+    summary.record_orbit(r, M0);
+    summary.write(summary_file, segments());
+  };
+  protocol.on_snapshot = [&](const std::string &tag, const dem::DemSystem &s,
+                             const dem::Clump &clump) {
+    write_snapshot(out / ("dem-snapshot-" + tag + ".csv"), s, clump);
+    snapshots.push_back(tag);
+    if (tag == "first_loss")
+      summary.record_first_loss(s.frame().distance);
+    summary.write(summary_file, segments());
+  };
+  protocol.on_checkpoint = [&] {
+    dem::Checkpoint c;
+    c.key = run_key;
+    c.pile = pile;
+    c.pile.particles = dem::Particles{}; // the system holds them
+    c.system = sys.state();
+    c.protocol = protocol.state();
+    c.segments = segments();
+    dem::write_checkpoint(checkpoint_file, c);
+    std::printf("checkpoint after orbit %u written (%s)\n", c.protocol.orbit,
+                checkpoint_file.filename().string().c_str());
+    std::fflush(stdout);
+  };
+  const auto result = protocol.run();
+
+  write_debris(out / "debris.csv", sys, dp.linking_factor, R1);
+  summary.finish(result, sys.profile());
+  summary.write(summary_file, segments());
+  print_outcome(system, sys, pile, result, segments(), checkpoint_file, unit);
+  if (!context.has_option("no-plots"))
+    draw_pictures(system, result, snapshots, out, unit);
+  std::cout << "wrote " << summary_file.string() << ", dem-steps.csv, debris.csv" << std::endl;
+  return 0;
+}
 
 ROCHE_REGISTER_COMMAND(DemCommand, "dem");
 

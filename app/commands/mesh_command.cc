@@ -177,11 +177,10 @@ public:
       std::cout << "note: " << n << "\n";
 
     mesh::write_msh(tet, dir / "mesh.msh");
-    write_file_atomically(dir / "mesh-report.json",
-                          report_json(shape, tet, input_notes,
-                                      mesh::mesh_cache_key(shape, mesh_parameters),
-                                      orientation_text(shape_parameters))
-                              .dump());
+    write_json_file(dir / "mesh-report.json",
+                    report_json(shape, tet, input_notes,
+                                mesh::mesh_cache_key(shape, mesh_parameters),
+                                orientation_text(shape_parameters)));
     const auto vertices_csv = dir / "mesh-surface-vertices.csv";
     const auto triangles_csv = dir / "mesh-surface-triangles.csv";
     write_surface_csv(tet, vertices_csv, triangles_csv);

@@ -1,16 +1,17 @@
-// roche run <case.prm>: the main job (design.md §1, §5). The analytic limits and the rigid-body
-// lift-off of the real surface, then the elastic-plastic FE solve stepped inward from the start
-// orbit: local failure onset, plastic-zone growth, the collapse bracket, failure maps.
-#include "app/accuracy_target.h"
+// roche run <case.prm>: the main job (docs/theory.md, docs/solver.md). The analytic limits and
+// the rigid-body lift-off of the real surface, then the elastic-plastic FE solve stepped inward
+// from the start orbit: local failure onset, plastic-zone growth, the collapse bracket, failure
+// maps.
 #include "app/analytic_report.h"
 #include "app/case_parameters.h"
-#include "app/case_system.h"
+#include "app/case_setup.h"
 #include "app/command.h"
 #include "app/finite_element_model.h"
-#include "app/output_parameters.h"
+#include "app/lift_off_search.h"
 #include "app/plotting.h"
 #include "app/run_outputs.h"
-#include "loads/load_parameters.h"
+#include "app/summaries/run_summary.h"
+#include "base/errors.h"
 #include "loads/surface_analysis.h"
 #include "solver/free_body_problem.h"
 #include "solver/orbit_stepper.h"
@@ -26,15 +27,163 @@ namespace roche::app {
 
 namespace {
 
-std::string read_text(const std::filesystem::path &file) {
-  std::ifstream in(file);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// Rank 0 prints; the others stay quiet.
+struct Screen {
+  bool root = true;
+  void say(const std::string &line) const {
+    if (root)
+      std::cout << line << std::endl;
+  }
+};
+
+/// --resume: the stepper state and the load path a killed run left in its output folder.
+struct RunCheckpoint {
+  std::filesystem::path state_file; ///< checkpoint-stepper.txt
+  std::filesystem::path path_file;  ///< checkpoint-load-path.txt
+
+  explicit RunCheckpoint(const std::filesystem::path &dir)
+      : state_file(dir / "checkpoint-stepper.txt")
+      , path_file(dir / "checkpoint-load-path.txt") {}
+
+  /// Checked before any work: resuming needs both files.
+  void require(const std::filesystem::path &dir) const {
+    if (!(std::filesystem::exists(state_file) && std::filesystem::exists(path_file)))
+      throw InputError("--resume: no checkpoint in " + dir.string() +
+                       " (checkpoint-stepper.txt and checkpoint-load-path.txt)");
+  }
+
+  /// The stepper state to continue from, with the problem's load path restored.
+  solver::StepperState restore(solver::FreeBodyProblem &fe, double R, const Screen &screen) const {
+    std::ifstream in(state_file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const auto state = solver::StepperState::deserialise(text.str());
+    screen.say("  resuming from the checkpoint at d = " + std::to_string(state.distance / R) +
+               " R1");
+    fe.load_checkpoint(path_file);
+    return state;
+  }
+};
+
+/// 1. Analytic references of the DEEVE: printed, analytic.json, the surface for the pictures.
+Json write_analytic_references(const CaseSetup &setup, const solver::OrbitParameters &orbit,
+                               const std::filesystem::path &dir, const Screen &screen) {
+  Json limits = analytic_limits(setup.system, orbit);
+  if (screen.root) {
+    print_analytic_table(setup.system, limits, std::cout);
+    write_json_file(dir / "analytic.json", limits);
+    write_body_surface(setup.system.shape.surface, dir / "body-surface.obj");
+  }
+  return limits;
 }
 
-Json optional_RM(const std::optional<double> &d, double R) {
-  return d ? Json(*d / R) : Json();
+/// 2. Rigid-body lift-off of the real surface (layered gravity, tide about the centre of mass).
+loads::LiftOff report_lift_off(const CaseSetup &setup, const CaseLoads &case_loads,
+                               const Screen &screen) {
+  const auto &system = setup.system;
+  const double R = system.primary.radius;
+  const loads::SurfaceAnalysis surface(system.shape.surface, *case_loads.self_gravity,
+                                       *case_loads.orbital_field, system.material.friction_angle);
+  const auto lift =
+      find_lift_off(surface, lift_off_search(system.shape.surface, R, setup.orbit.start_distance));
+  screen.say("\n  rigid-body lift-off of the real surface d_lift = " +
+             (lift.distance ? std::to_string(*lift.distance / R) + " R1" : lift.explanation()));
+  return lift;
+}
+
+/// 3. The model's header lines: problem, layered body, mesh and DOFs.
+void print_model(const FiniteElementModel &model, const solver::ProblemInfo &info,
+                 const CaseLoads &case_loads, const Screen &screen) {
+  const mesh::TetMesh &tet = model.mesh;
+  screen.say("  " + model.problem->describe());
+  if (const std::string layered = describe_layered_body(case_loads, info); !layered.empty())
+    screen.say("  " + layered);
+  screen.say("  mesh: " + std::to_string(tet.n_cells()) + " tetrahedra, element size " +
+             std::to_string(tet.report.element_size / 1e3) + " km; " + std::to_string(info.n_dofs) +
+             " DOFs on " + std::to_string(info.n_processes) + " process(es)\n");
+}
+
+/// 4. The orbit stepper from `state`, writing steps.csv, fields, failure maps and checkpoints
+/// as it goes; returns the final state with the last converged state committed.
+solver::StepperState step_orbit(solver::FreeBodyProblem &fe, const solver::OrbitParameters &orbit,
+                                double R, solver::StepperState state, bool resume,
+                                const RunCheckpoint &checkpoint, const std::filesystem::path &dir,
+                                const Screen &screen) {
+  StepsLog log(dir / "steps.csv", resume, screen.root);
+  const auto fields_dir = dir / "fields";
+  if (screen.root)
+    std::filesystem::create_directories(fields_dir);
+  bool ramp_written = resume, onset_written = resume && state.onset_distance.has_value();
+  solver::OrbitStepper stepper(fe, orbit, R);
+  state = stepper.run(
+      [&](const solver::StepRecord &record, const solver::StepperState &s) {
+        screen.say(step_line(record, R));
+        log.add(record, R);
+        if (!record.accepted)
+          return;
+        if (!ramp_written && s.ramp_done) {
+          fe.write_fields(fields_dir / "after-ramp", "after ramp");
+          ramp_written = true;
+        }
+        if (!onset_written && s.onset_distance) {
+          fe.write_fields(fields_dir / "onset", "onset");
+          write_quadrature_points(fe, dir / "failure-map-onset.csv");
+          onset_written = true;
+        }
+        fe.save_checkpoint(checkpoint.path_file);
+        if (screen.root)
+          write_file_atomically(checkpoint.state_file, s.serialise());
+      },
+      state);
+  if (!ramp_written && state.ramp_done)
+    fe.write_fields(fields_dir / "after-ramp", "after ramp");
+  // The committed state is the last converged one (rejected trials were rolled back).
+  fe.rollback();
+  fe.write_fields(fields_dir / "last-converged", "last converged");
+  write_quadrature_points(fe, dir / "failure-map-collapse.csv");
+  if (screen.root)
+    write_file_atomically(checkpoint.state_file, state.serialise());
+  return state;
+}
+
+/// 5. The outcome on the screen.
+void print_outcome(const solver::StepperState &state, double R, double wall,
+                   const std::filesystem::path &dir) {
+  std::cout << "\n"
+            << (state.onset_distance
+                    ? "d_onset   = " + std::to_string(*state.onset_distance / R) + " R1"
+                    : std::string("d_onset   : none (f_p never grew by the threshold)"))
+            << "\nd_collapse: "
+            << (state.first_failed
+                    ? "[" +
+                          (state.last_converged ? std::to_string(*state.last_converged / R) : "-") +
+                          ", " + std::to_string(*state.first_failed / R) + "] R1"
+                    : std::string("none above the end distance"))
+            << " (" << state.collapse_criterion << ")\n"
+            << "wall time " << wall << " s; wrote " << (dir / "summary.json").string() << "\n";
+}
+
+/// 6. Pictures (the numbers are on disk already).
+void draw_run_pictures(const CaseSystem &system, const solver::StepperState &state,
+                       double element_size, const std::filesystem::path &dir) {
+  const double R = system.primary.radius;
+  run_plot_script("run_history.py", {(dir / "steps.csv").string(), (dir / "summary.json").string(),
+                                     (dir / "failure-history.png").string()});
+  const std::string half_width = std::to_string(0.6 * element_size / 1e3);
+  if (std::filesystem::exists(dir / "failure-map-onset.csv"))
+    run_plot_script("failure_map.py", {(dir / "failure-map-onset.csv").string(),
+                                       (dir / "failure-map-onset.png").string(),
+                                       system.body.name + " at failure onset, d = " +
+                                           std::to_string(*state.onset_distance / R) + " R1",
+                                       half_width, (dir / "body-surface.obj").string()});
+  run_plot_script("failure_map.py",
+                  {(dir / "failure-map-collapse.csv").string(),
+                   (dir / "failure-map-collapse.png").string(),
+                   system.body.name +
+                       " at the last converged distance d = " + std::to_string(state.distance / R) +
+                       " R1 (" + (state.first_failed ? "collapse next" : "end of run") + ")",
+                   half_width, (dir / "body-surface.obj").string()});
+  std::cout << "wrote failure-history.png and failure maps in " << dir.string() << "\n";
 }
 
 } // namespace
@@ -69,229 +218,63 @@ public:
 int RunCommand::run(const CommandContext &context) const {
   const auto wall_start = std::chrono::steady_clock::now();
   const MPI_Comm comm = MPI_COMM_WORLD;
-  const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
-  std::ostream &out = std::cout;
-  auto say = [&](const std::string &line) {
-    if (root)
-      out << line << std::endl;
-  };
-  auto &prm = *context.parameters;
+  const Screen screen{dealii::Utilities::MPI::this_mpi_process(comm) == 0};
   const auto &dir = context.output_directory;
 
-  // Everything is parsed and checked before any work (bad input fails fast).
-  const auto system = load_case_system(prm, context.case_directory);
-  solver::OrbitParameters orbit;
-  orbit.parse_parameters(prm);
-  OutputParameters output;
-  output.parse_parameters(prm);
-  mesh::MeshParameters mesh_parameters;
-  mesh_parameters.parse_parameters(prm);
-  loads::LoadParameters load_parameters;
-  load_parameters.parse_parameters(prm, context.case_directory);
-  solver::SolverParameters solver_parameters;
-  solver_parameters.parse_parameters(prm);
-  // Accuracy/Distance tolerance (%) > 0 overrides mesh size, degree and collapse settings.
-  AccuracyParameters accuracy;
-  accuracy.parse_parameters(prm);
-  const auto resolution =
-      apply_accuracy_target(accuracy, system.shape, mesh_parameters, solver_parameters, orbit);
+  // Everything is parsed and checked before any work (bad input fails fast); an accuracy target
+  // (Accuracy/Distance tolerance (%) > 0) sets mesh size, degree and collapse settings.
+  const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+  const FiniteElementSettings settings = resolve_finite_element_settings(setup);
+  const auto &system = setup.system;
   const double R = system.primary.radius;
   const bool resume = context.has_option("resume");
-  const auto state_file = dir / "checkpoint-stepper.txt";
-  const auto path_file = dir / "checkpoint-load-path.txt";
-  if (resume && !(std::filesystem::exists(state_file) && std::filesystem::exists(path_file)))
-    throw InputError("--resume: no checkpoint in " + dir.string() +
-                     " (checkpoint-stepper.txt and checkpoint-load-path.txt)");
+  const RunCheckpoint checkpoint(dir);
+  if (resume)
+    checkpoint.require(dir);
 
-  say("roche run: case '" + context.case_name + "' -> " + dir.string() + "\n");
-  if (resolution)
-    say(resolution->describe() + "\n");
+  screen.say("roche run: case '" + context.case_name + "' -> " + dir.string() + "\n");
+  if (settings.resolution)
+    screen.say(settings.resolution->describe() + "\n");
 
-  // 1. Analytic references of the DEEVE.
-  Json limits = analytic_limits(system, orbit);
-  if (root) {
-    print_analytic_table(system, limits, out);
-    write_file_atomically(dir / "analytic.json", limits.dump());
-    write_body_surface(system.shape.surface, dir / "body-surface.obj");
-  }
+  const Json limits = write_analytic_references(setup, settings.orbit, dir, screen);
+  // Self-gravity once per shape; with a core: layered gravity and density, tide and rotation
+  // about the centre of mass.
+  const CaseLoads case_loads = make_case_loads(system, setup.loads);
+  const loads::LiftOff lift = report_lift_off(setup, case_loads, screen);
 
-  // 2. Self-gravity once per shape; rigid-body lift-off of the real surface.
-  //    With a core: layered gravity and density, tide and rotation about the centre of mass.
-  const CaseLoads case_loads = make_case_loads(system, load_parameters);
-  const loads::SurfaceAnalysis surface(system.shape.surface, *case_loads.self_gravity,
-                                       *case_loads.orbital_field, system.material.friction_angle);
-  const auto lift =
-      surface.lift_off(R + system.ellipsoid.a, 2.0 * orbit.start_distance * R, 1e-4 * R);
-  {
-    std::ostringstream s;
-    s << "\n  rigid-body lift-off of the real surface d_lift = "
-      << (lift.distance ? std::to_string(*lift.distance / R) + " R1" : lift.explanation());
-    say(s.str());
-  }
-
-  // 3. Mesh and finite-element problem (set up once; self-gravity at quadrature points cached).
-  const auto model =
-      build_finite_element_model(system, mesh_parameters, solver_parameters, case_loads, dir, comm);
-  const mesh::TetMesh &tet = model->mesh;
+  // Mesh and finite-element problem (set up once; self-gravity at quadrature points cached).
+  const auto model = build_finite_element_model(system, settings, case_loads, dir, comm);
   solver::FreeBodyProblem &fe = *model->problem;
-  const auto info = fe.info();
-  say("  " + fe.describe());
-  if (const std::string layered = describe_layered_body(case_loads, info); !layered.empty())
-    say("  " + layered);
-  say("  mesh: " + std::to_string(tet.n_cells()) + " tetrahedra, element size " +
-      std::to_string(tet.report.element_size / 1e3) + " km; " + std::to_string(info.n_dofs) +
-      " DOFs on " + std::to_string(info.n_processes) + " process(es)\n");
+  const solver::ProblemInfo info = fe.info();
+  print_model(*model, info, case_loads, screen);
 
-  // 4. The orbit stepper, writing as it goes.
-  solver::StepperState state;
-  if (resume) {
-    state = solver::StepperState::deserialise(read_text(state_file));
-    say("  resuming from the checkpoint at d = " + std::to_string(state.distance / R) + " R1");
-    fe.load_checkpoint(path_file);
-  }
-  StepsLog log(dir / "steps.csv", resume, root);
-  const auto fields_dir = dir / "fields";
-  if (root)
-    std::filesystem::create_directories(fields_dir);
-  bool ramp_written = resume, onset_written = resume && state.onset_distance.has_value();
-  solver::OrbitStepper stepper(fe, orbit, R);
-  state = stepper.run(
-      [&](const solver::StepRecord &record, const solver::StepperState &s) {
-        say(step_line(record, R));
-        log.add(record, R);
-        if (!record.accepted)
-          return;
-        if (!ramp_written && s.ramp_done) {
-          fe.write_fields(fields_dir / "after-ramp", "after ramp");
-          ramp_written = true;
-        }
-        if (!onset_written && s.onset_distance) {
-          fe.write_fields(fields_dir / "onset", "onset");
-          write_quadrature_points(fe, dir / "failure-map-onset.csv");
-          onset_written = true;
-        }
-        fe.save_checkpoint(path_file);
-        if (root)
-          write_file_atomically(state_file, s.serialise());
-      },
-      state);
-  if (!ramp_written && state.ramp_done)
-    fe.write_fields(fields_dir / "after-ramp", "after ramp");
-  // The committed state is the last converged one (rejected trials were rolled back).
-  fe.rollback();
-  fe.write_fields(fields_dir / "last-converged", "last converged");
-  write_quadrature_points(fe, dir / "failure-map-collapse.csv");
-  if (root)
-    write_file_atomically(state_file, state.serialise());
+  const solver::StepperState start =
+      resume ? checkpoint.restore(fe, R, screen) : solver::StepperState{};
+  const solver::StepperState state =
+      step_orbit(fe, settings.orbit, R, start, resume, checkpoint, dir, screen);
 
-  // 5. Summary.
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  Json summary = Json::object();
-  summary["case"] = context.case_name;
-  summary["body"] = system.body.name;
-  summary["primary"] = system.primary.name;
-  summary["material"] = system.material.describe();
-  summary["dp_matching"] = materials::to_string(system.material.matching);
-  summary["d_onset_RM"] = optional_RM(state.onset_distance, R);
-  summary["d_onset_bracket_RM"] =
-      state.onset_distance
-          ? Json(std::vector<double>{*state.onset_upper_bound / R, *state.onset_distance / R})
-          : Json();
-  summary["onset_threshold"] = orbit.onset_threshold;
-  summary["plastic_volume_fraction_after_ramp"] = state.fp_after_ramp;
-  if (state.first_failed) {
-    Json bracket = Json::array();
-    bracket.push_back(optional_RM(state.last_converged, R));
-    bracket.push_back(*state.first_failed / R);
-    summary["d_collapse_RM"] = bracket;
-  } else {
-    summary["d_collapse_RM"] = Json();
+  RunRecord record;
+  record.case_name = context.case_name;
+  record.system = &system;
+  record.orbit = &settings.orbit;
+  record.solver = &settings.solver;
+  record.resolution = &settings.resolution;
+  record.state = &state;
+  record.limits = &limits;
+  record.lift = &lift;
+  record.problem_description = fe.describe();
+  record.info = &info;
+  record.mesh = &model->mesh;
+  record.wall_seconds = wall;
+  const Json summary = run_summary(record);
+  if (screen.root) {
+    write_json_file(dir / "summary.json", summary);
+    print_outcome(state, R, wall, dir);
   }
-  summary["collapse_criterion"] = state.collapse_criterion;
-  summary["collapse_tolerance_RM"] = orbit.minimum_step;
-  for (const char *key : {"d_strip_RM", "d_disrupt_RM", "d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM",
-                          "d_strip_full_RM"})
-    summary[key] = *limits.find(key);
-  summary["d_lift_RM"] = optional_RM(lift.distance, R);
-  summary["d_lift_status"] = lift.explanation();
-  summary["lift_point_body_km"] =
-      std::vector<double>{lift.point[0] / 1e3, lift.point[1] / 1e3, lift.point[2] / 1e3};
-  summary["start_distance_RM"] = orbit.start_distance;
-  summary["end_distance_RM"] = orbit.end_distance;
-  Json solver_json = Json::object();
-  solver_json["description"] = fe.describe();
-  solver_json["settings"] = solver_parameters.describe();
-  solver_json["element_degree"] = solver_parameters.element_degree;
-  solver_json["linear_solver"] = info.linear_solver;
-  solver_json["n_processes"] = info.n_processes;
-  summary["solver"] = solver_json;
-  Json mesh_json = Json::object();
-  mesh_json["n_cells"] = static_cast<unsigned long>(tet.n_cells());
-  mesh_json["element_size_km"] = tet.report.element_size / 1e3;
-  mesh_json["n_dofs"] = info.n_dofs;
-  mesh_json["mesh_volume_km3"] = info.volume / 1e9;
-  mesh_json["shape_volume_km3"] = system.shape.volume() / 1e9;
-  // Density used on the discrete geometry / the body's density (Mesh/Mass correction).
-  mesh_json["density_scale"] = info.density_scale;
-  mesh_json["mass_kg"] = info.mass;
-  mesh_json["centre_of_mass_km"] = std::vector<double>{
-      info.centre_of_mass[0] / 1e3, info.centre_of_mass[1] / 1e3, info.centre_of_mass[2] / 1e3};
-  summary["mesh"] = mesh_json;
-  if (resolution) {
-    Json target = Json::object();
-    target["distance_tolerance_percent"] = 100 * resolution->tolerance;
-    target["element_degree"] = resolution->degree;
-    target["element_size_km"] = resolution->element_size / 1e3;
-    target["elements_across"] = resolution->elements_across;
-    target["predicted_dofs"] = resolution->predicted_dofs;
-    target["predicted_discretisation_error_percent"] = 100 * resolution->discretisation_error;
-    target["collapse_tolerance_RM"] = resolution->collapse_tolerance;
-    target["compliance_divergence_factor"] = resolution->compliance_divergence;
-    target["compliance_bias_percent"] = 100 * resolution->compliance_bias;
-    target["choice"] = resolution->describe();
-    summary["accuracy_target"] = target;
-  } else {
-    summary["accuracy_target"] = Json();
-  }
-  summary["n_attempts"] = state.next_index;
-  summary["wall_s"] = wall;
-  if (root) {
-    write_file_atomically(dir / "summary.json", summary.dump());
-    out << "\n"
-        << (state.onset_distance
-                ? "d_onset   = " + std::to_string(*state.onset_distance / R) + " R1"
-                : std::string("d_onset   : none (f_p never grew by the threshold)"))
-        << "\nd_collapse: "
-        << (state.first_failed
-                ? "[" + (state.last_converged ? std::to_string(*state.last_converged / R) : "-") +
-                      ", " + std::to_string(*state.first_failed / R) + "] R1"
-                : std::string("none above the end distance"))
-        << " (" << state.collapse_criterion << ")\n"
-        << "wall time " << wall << " s; wrote " << (dir / "summary.json").string() << "\n";
-  }
-
-  // 6. Pictures (the numbers are on disk already).
-  if (output.plots && root) {
-    run_plot_script("run_history.py",
-                    {(dir / "steps.csv").string(), (dir / "summary.json").string(),
-                     (dir / "failure-history.png").string()});
-    const std::string half_width = std::to_string(0.6 * tet.report.element_size / 1e3);
-    if (std::filesystem::exists(dir / "failure-map-onset.csv"))
-      run_plot_script("failure_map.py", {(dir / "failure-map-onset.csv").string(),
-                                         (dir / "failure-map-onset.png").string(),
-                                         system.body.name + " at failure onset, d = " +
-                                             std::to_string(*state.onset_distance / R) + " R1",
-                                         half_width, (dir / "body-surface.obj").string()});
-    run_plot_script(
-        "failure_map.py",
-        {(dir / "failure-map-collapse.csv").string(), (dir / "failure-map-collapse.png").string(),
-         system.body.name +
-             " at the last converged distance d = " + std::to_string(state.distance / R) + " R1 (" +
-             (state.first_failed ? "collapse next" : "end of run") + ")",
-         half_width, (dir / "body-surface.obj").string()});
-    out << "wrote failure-history.png and failure maps in " << dir.string() << "\n";
-  }
+  if (setup.output.plots && screen.root)
+    draw_run_pictures(system, state, model->mesh.report.element_size, dir);
   return 0;
 }
 

@@ -1,18 +1,16 @@
 // roche solve <case.prm> --distance 2.2: the free-body elastic-plastic equilibrium at one orbital
 // distance (issue 6, docs/solver.md). Ramps the full load at that distance in increments
-// (Orbit/Ramp increments, halved on failure), writes the fields and solve-summary.json.
+// (Orbit/Ramp increments, halved on failure), writes the fields and solve-summary.json. The
+// model is the one `roche run` builds (app/finite_element_model.h), accuracy target included.
 #include "app/case_parameters.h"
-#include "app/case_system.h"
+#include "app/case_setup.h"
 #include "app/command.h"
 #include "app/finite_element_model.h"
 #include "app/json.h"
+#include "app/summaries/solve_summary.h"
 #include "base/errors.h"
-#include "loads/load_parameters.h"
 #include "materials/make_stress_update.h"
-#include "mesh/mesh_parameters.h"
 #include "solver/free_body_problem.h"
-#include "solver/orbit_parameters.h"
-#include "solver/solver_parameters.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -39,19 +37,46 @@ double parse_distance(const std::string &text) {
   return v;
 }
 
-Json history_json(const solver::SolveResult &r) {
-  Json h = Json::array();
-  for (const auto &it : r.history) {
-    Json j = Json::object();
-    j["iteration"] = it.iteration;
-    j["relative_residual"] = it.relative_residual;
-    j["step_length"] = it.step_length;
-    j["increment_m"] = it.increment;
-    j["linear_iterations"] = it.linear_iterations;
-    j["tangent_reused"] = it.tangent_reused;
-    h.push_back(j);
+/// Ramp the full load at distance d [m] (d_RM in primary radii) from zero stress in
+/// `increments` steps; halve the increment on failure, at most 6 times.
+LoadRampOutcome ramp_load(solver::FreeBodyProblem &problem, double d, double d_RM,
+                          unsigned increments, bool root) {
+  LoadRampOutcome ramp;
+  double &factor = ramp.load_factor;
+  double increment = 1.0 / increments;
+  unsigned halvings = 0;
+  constexpr unsigned max_halvings = 6;
+  while (factor < 1 - 1e-12) {
+    const double next = std::min(1.0, factor + increment);
+    const solver::SolveResult r = problem.solve(d, next);
+    if (root) {
+      std::ostringstream line;
+      line << "  load " << next << ": " << (r.converged ? "converged" : "FAILED") << " in "
+           << r.newton_iterations << " Newton iterations (" << r.linear_iterations << " "
+           << r.linear_solver << " iterations, relative residual " << r.final_residual << "), f_p "
+           << r.plastic_volume_fraction << ", max utilisation " << r.max_utilisation << ", max |u| "
+           << r.max_displacement << " m" << (r.converged ? "" : ": ") << r.failure_reason;
+      std::cout << line.str() << std::endl;
+    }
+    ramp.steps.push_back(ramp_step_json(next, r));
+    if (r.converged) {
+      problem.commit();
+      factor = next;
+      ramp.last = r;
+    } else {
+      problem.rollback();
+      if (++halvings > max_halvings) {
+        ramp.reached = false;
+        ramp.failure = "no equilibrium at d = " + std::to_string(d_RM) +
+                       " R1: the load ramp failed at load factor " + std::to_string(next) + " (" +
+                       r.failure_reason + ")";
+        ramp.last = r;
+        break;
+      }
+      increment *= 0.5;
+    }
   }
-  return h;
+  return ramp;
 }
 
 } // namespace
@@ -91,35 +116,29 @@ int SolveCommand::run(const CommandContext &context) const {
     if (root)
       std::cout << line << std::endl;
   };
-  auto &prm = *context.parameters;
   const auto &dir = context.output_directory;
 
-  // Everything parsed and checked before any work.
-  const auto system = load_case_system(prm, context.case_directory);
-  solver::OrbitParameters orbit;
-  orbit.parse_parameters(prm);
-  mesh::MeshParameters mesh_parameters;
-  mesh_parameters.parse_parameters(prm);
-  loads::LoadParameters load_parameters;
-  load_parameters.parse_parameters(prm, context.case_directory);
-  solver::SolverParameters solver_parameters;
-  solver_parameters.parse_parameters(prm);
+  // Everything parsed and checked before any work; the accuracy target as in `roche run`.
+  const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+  const FiniteElementSettings settings = resolve_finite_element_settings(setup);
+  const auto &system = setup.system;
   const double R = system.primary.radius;
   const double d_RM = context.has_option("distance")
                           ? parse_distance(context.options.at("distance"))
-                          : orbit.start_distance;
+                          : setup.orbit.start_distance;
   const double d = d_RM * R;
 
   say("roche solve: case '" + context.case_name + "' at d = " + std::to_string(d_RM) + " R1 (" +
       std::to_string(d / 1e3) + " km) -> " + dir.string());
+  if (settings.resolution)
+    say("  " + settings.resolution->describe());
 
   // Loads: self-gravity once (evaluated at the quadrature points by the problem), orbital field.
   // With a core: layered gravity and density, tide and rotation about the centre of mass.
-  const CaseLoads case_loads = make_case_loads(system, load_parameters);
+  const CaseLoads case_loads = make_case_loads(system, setup.loads);
 
   // Mesh (cached, the same on every process) and the finite-element problem.
-  const auto model =
-      build_finite_element_model(system, mesh_parameters, solver_parameters, case_loads, dir, comm);
+  const auto model = build_finite_element_model(system, settings, case_loads, dir, comm);
   const mesh::TetMesh &tet = model->mesh;
   solver::FreeBodyProblem &problem = *model->problem;
   const auto info = problem.info();
@@ -130,112 +149,37 @@ int SolveCommand::run(const CommandContext &context) const {
       std::to_string(tet.report.element_size / 1e3) + " km, " + tet.report.geometry +
       " geometry); setup " + std::to_string(info.setup_time) + " s");
 
-  // Ramp from zero stress; halve the increment on failure.
-  double factor = 0, increment = 1.0 / orbit.ramp_increments;
-  unsigned halvings = 0;
-  constexpr unsigned max_halvings = 6;
-  Json steps = Json::array();
-  solver::SolveResult last;
-  bool reached = true;
-  std::string failure;
-  while (factor < 1 - 1e-12) {
-    const double next = std::min(1.0, factor + increment);
-    const solver::SolveResult r = problem.solve(d, next);
-    {
-      std::ostringstream line;
-      line << "  load " << next << ": " << (r.converged ? "converged" : "FAILED") << " in "
-           << r.newton_iterations << " Newton iterations (" << r.linear_iterations << " "
-           << r.linear_solver << " iterations, relative residual " << r.final_residual << "), f_p "
-           << r.plastic_volume_fraction << ", max utilisation " << r.max_utilisation << ", max |u| "
-           << r.max_displacement << " m" << (r.converged ? "" : ": ") << r.failure_reason;
-      say(line.str());
-    }
-    Json s = Json::object();
-    s["load_factor"] = next;
-    s["converged"] = r.converged;
-    s["newton_iterations"] = r.newton_iterations;
-    s["final_relative_residual"] = r.final_residual;
-    s["failure_reason"] = r.failure_reason;
-    steps.push_back(s);
-    if (r.converged) {
-      problem.commit();
-      factor = next;
-      last = r;
-    } else {
-      problem.rollback();
-      if (++halvings > max_halvings) {
-        reached = false;
-        failure = "no equilibrium at d = " + std::to_string(d_RM) +
-                  " R1: the load ramp failed at load factor " + std::to_string(next) + " (" +
-                  r.failure_reason + ")";
-        last = r;
-        break;
-      }
-      increment *= 0.5;
-    }
-  }
+  const LoadRampOutcome ramp = ramp_load(problem, d, d_RM, setup.orbit.ramp_increments, root);
 
   // Fields of the last converged state.
   char tag[32];
   std::snprintf(tag, sizeof tag, "solve-%.3f", d_RM);
   problem.rollback(); // the committed state (a no-op after a converged step)
-  const auto fields_dir = dir / "fields";
-  problem.write_fields(fields_dir, tag, solver_parameters.output_format);
+  problem.write_fields(dir / "fields", tag, settings.solver.output_format);
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (root) {
-    Json j = Json::object();
-    j["case"] = context.case_name;
-    j["distance_RM"] = d_RM;
-    j["distance_m"] = d;
-    j["converged"] = reached;
-    j["load_factor_reached"] = factor;
-    j["failure"] = failure;
-    j["ramp"] = steps;
-    j["newton_history_last_step"] = history_json(last);
-    j["plastic_volume_fraction"] = last.plastic_volume_fraction;
-    j["yielded_volume_fraction"] = last.yielded_volume_fraction;
-    j["max_utilisation"] = last.max_utilisation;
-    j["mean_utilisation"] = last.mean_utilisation;
-    j["max_displacement_m"] = last.max_displacement;
-    j["mean_displacement_m"] = last.displacement_norm;
-    j["max_accumulated_plastic_strain"] = last.max_accumulated_plastic_strain;
-    Json balance = Json::object();
-    balance["net_force_N"] = last.load_balance.net_force;
-    balance["net_torque_Nm"] = last.load_balance.net_torque;
-    balance["removed_force_fraction"] = last.load_balance.removed_force_fraction;
-    balance["removed_torque_fraction"] = last.load_balance.removed_torque_fraction;
-    balance["residual_force_N"] = last.load_balance.residual_force;
-    balance["residual_torque_Nm"] = last.load_balance.residual_torque;
-    j["load_balance"] = balance;
-    j["material"] = materials::make_stress_update(system.material)->describe();
-    j["solver"] = solver_parameters.describe();
-    j["linear_solver_used"] = last.linear_solver;
-    j["element_degree"] = info.degree;
-    j["mapping"] = info.mapping;
-    j["n_cells"] = info.n_cells;
-    j["n_dofs"] = info.n_dofs;
-    j["n_processes"] = info.n_processes;
-    j["mesh_volume_m3"] = info.volume;
-    j["mass_kg"] = info.mass;
-    j["density_scale"] = info.density_scale;
-    j["centre_of_mass_km"] = std::vector<double>{
-        info.centre_of_mass[0] / 1e3, info.centre_of_mass[1] / 1e3, info.centre_of_mass[2] / 1e3};
-    j["setup_seconds"] = info.setup_time;
-    j["wall_seconds"] = wall;
-    j["fields"] = solver_parameters.output_format == solver::OutputFormat::none
-                      ? std::string()
-                      : (std::filesystem::path("fields") / tag).string();
-    write_file_atomically(dir / "solve-summary.json", j.dump());
-  }
-  if (root) {
+    SolveRecord record;
+    record.case_name = context.case_name;
+    record.distance_RM = d_RM;
+    record.distance_m = d;
+    record.ramp = &ramp;
+    record.material = materials::make_stress_update(system.material)->describe();
+    record.solver = &settings.solver;
+    record.resolution = &settings.resolution;
+    record.info = &info;
+    record.wall_seconds = wall;
+    record.fields = settings.solver.output_format == solver::OutputFormat::none
+                        ? std::string()
+                        : (std::filesystem::path("fields") / tag).string();
+    write_json_file(dir / "solve-summary.json", solve_summary(record));
     std::cout << "  timing:\n";
   }
   problem.print_timing(std::cout);
   say("  wrote " + (dir / "solve-summary.json").string() + " (" + std::to_string(wall) + " s)");
-  if (!reached)
-    throw ComputationError(failure);
+  if (!ramp.reached)
+    throw ComputationError(ramp.failure);
   return 0;
 }
 

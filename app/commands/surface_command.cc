@@ -1,13 +1,16 @@
 // roche surface <case.prm>: the rigid-body surface stripping analysis of the case's real shape
-// (issue 4, design.md §6): where and from which orbital distance loose surface material lifts off
+// (issue 4, docs/loads.md): where and from which orbital distance loose surface material lifts off
 // or slides, from exact self-gravity + tide + rotation on every surface facet.
 #include "analytic/roche_limits.h"
 #include "app/case_loads.h"
 #include "app/case_parameters.h"
+#include "app/case_setup.h"
 #include "app/case_system.h"
 #include "app/command.h"
 #include "app/json.h"
+#include "app/lift_off_search.h"
 #include "app/plotting.h"
+#include "app/summaries/surface_summary.h"
 #include "base/constants.h"
 #include "base/errors.h"
 #include "loads/load_parameters.h"
@@ -58,6 +61,91 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The distances of the curve: --distances, else the Orbit section's grid (outermost first).
+std::vector<double> curve_distances(const CommandContext &context,
+                                    const solver::OrbitParameters &orbit) {
+  std::vector<double> distances_RM;
+  if (context.has_option("distances")) {
+    distances_RM = parse_distance_list("distances", context.options.at("distances"));
+    std::sort(distances_RM.rbegin(), distances_RM.rend()); // outermost first, as the orbit
+  } else {
+    const int n_steps = static_cast<int>(
+        std::floor((orbit.start_distance - orbit.end_distance) / orbit.step + 1e-9));
+    for (int i = 0; i <= n_steps; ++i)
+      distances_RM.push_back(orbit.start_distance - i * orbit.step);
+    if (distances_RM.back() > orbit.end_distance + 1e-9)
+      distances_RM.push_back(orbit.end_distance);
+  }
+  return distances_RM;
+}
+
+SurfaceCurve surface_curve(const loads::SurfaceAnalysis &analysis,
+                           const std::vector<double> &distances_RM, double R1) {
+  SurfaceCurve curve;
+  curve.distances_RM = distances_RM;
+  for (double d : distances_RM) {
+    const auto state = analysis.at(d * R1);
+    curve.slope_fraction.push_back(state.slope_fraction);
+    curve.max_outward.push_back(state.max_normal_acceleration);
+    const auto &p = analysis.centroids()[state.max_facet];
+    curve.max_point_km.push_back({p[0] / 1e3, p[1] / 1e3, p[2] / 1e3});
+  }
+  return curve;
+}
+
+/// The map distances: --map-distances, else the outermost, d_lift (to 0.001) and the innermost.
+std::vector<double> map_distances(const CommandContext &context,
+                                  const std::vector<double> &distances_RM,
+                                  const loads::LiftOff &lift, double R1) {
+  if (context.has_option("map-distances"))
+    return parse_distance_list("map-distances", context.options.at("map-distances"));
+  std::vector<double> map_RM;
+  const double outer = distances_RM.front(), inner = distances_RM.back();
+  map_RM.push_back(outer);
+  const double lift_RM = lift.distance ? *lift.distance / R1 : 0.0;
+  if (lift_RM < outer && lift_RM > inner)
+    map_RM.push_back(std::round(lift_RM * 1000) / 1000);
+  if (inner < outer)
+    map_RM.push_back(inner);
+  return map_RM;
+}
+
+void write_curve(const std::filesystem::path &file, const SurfaceCurve &curve) {
+  std::ostringstream csv;
+  csv << "d_RM,slope_fraction,max_outward_acceleration_m_s2\n";
+  csv.precision(10);
+  for (std::size_t i = 0; i < curve.distances_RM.size(); ++i)
+    csv << curve.distances_RM[i] << "," << curve.slope_fraction[i] << "," << curve.max_outward[i]
+        << "\n";
+  write_file_atomically(file, csv.str());
+}
+
+/// surface-<d>.csv per map distance; returns their entries for surface.json.
+Json write_maps(const loads::SurfaceAnalysis &analysis, const std::vector<double> &map_RM,
+                double R1, const std::filesystem::path &out) {
+  Json maps = Json::array();
+  for (double d : map_RM) {
+    const auto state = analysis.at(d * R1);
+    std::ostringstream csv;
+    // lift_candidate = 0: a sliver facet left out of the d_lift search (SurfaceAnalysis).
+    csv << "slope_deg,normal_acceleration_m_s2,acceleration_m_s2,lift_candidate\n";
+    csv.precision(8);
+    for (std::size_t t = 0; t < state.slope.size(); ++t)
+      csv << state.slope[t] / constants::deg << "," << state.normal_acceleration[t] << ","
+          << state.net_acceleration[t].norm() << "," << (analysis.excluded()[t] ? 0 : 1) << "\n";
+    const std::string tag = distance_tag(d);
+    write_file_atomically(out / ("surface-" + tag + ".csv"), csv.str());
+    Json m = Json::object();
+    m["d_RM"] = d;
+    m["data"] = "surface-" + tag + ".csv";
+    m["picture"] = "surface-" + tag + ".png";
+    m["slope_fraction"] = state.slope_fraction;
+    m["max_outward_acceleration_m_s2"] = state.max_normal_acceleration;
+    maps.push_back(m);
+  }
+  return maps;
+}
+
 } // namespace
 
 class SurfaceCommand : public Command {
@@ -94,19 +182,14 @@ public:
 
   int run(const CommandContext &context) const override {
     const auto t_start = std::chrono::steady_clock::now();
-    auto &prm = *context.parameters;
-    const auto system = load_case_system(prm, context.case_directory);
-    solver::OrbitParameters orbit;
-    orbit.parse_parameters(prm);
-    loads::LoadParameters load_parameters;
-    load_parameters.parse_parameters(prm, context.case_directory);
+    const CaseSetup setup = parse_case_setup(*context.parameters, context.case_directory);
+    const auto &system = setup.system;
     const double R1 = system.primary.radius;
     const auto &surface = system.shape.surface;
 
     // Tide and rotation about the true centre of mass (off the origin only for a core of a
     // different density), as in `roche run`.
-    const CaseLoads case_loads = make_case_loads(system, load_parameters);
-    const loads::Vec3 centre = case_loads.centre_of_mass;
+    const CaseLoads case_loads = make_case_loads(system, setup.loads);
     const auto t_gravity = std::chrono::steady_clock::now();
     const loads::SurfaceAnalysis analysis(surface, *case_loads.self_gravity,
                                           *case_loads.orbital_field,
@@ -114,147 +197,61 @@ public:
     const double gravity_seconds = seconds_since(t_gravity);
 
     // d_lift: searched from far outside any tidal effect down to just above the primary.
-    double extent = 0;
-    for (const auto &v : surface.vertices)
-      extent = std::max(extent, v.norm());
-    const double search_max = std::max(4.0 * orbit.start_distance, 10.0) * R1;
-    const double search_min = R1 + 2.0 * extent;
-    const double tolerance = 1e-5 * R1;
-    const auto lift = analysis.lift_off(search_min, search_max, tolerance);
-    const double d_strip = analytic::strip_distance(system.ellipsoid);
-    const double d_strip_full = analytic::strip_distance_full(system.ellipsoid);
-
-    // The distance grid of the Orbit section.
-    std::vector<double> distances_RM;
-    if (context.has_option("distances")) {
-      distances_RM = parse_distance_list("distances", context.options.at("distances"));
-      std::sort(distances_RM.rbegin(), distances_RM.rend()); // outermost first, as the orbit
-    } else {
-      const int n_steps = static_cast<int>(
-          std::floor((orbit.start_distance - orbit.end_distance) / orbit.step + 1e-9));
-      for (int i = 0; i <= n_steps; ++i)
-        distances_RM.push_back(orbit.start_distance - i * orbit.step);
-      if (distances_RM.back() > orbit.end_distance + 1e-9)
-        distances_RM.push_back(orbit.end_distance);
-    }
-    std::vector<double> slope_fraction, max_outward;
-    std::vector<std::array<double, 3>> max_point_km;
-    for (double d : distances_RM) {
-      const auto state = analysis.at(d * R1);
-      slope_fraction.push_back(state.slope_fraction);
-      max_outward.push_back(state.max_normal_acceleration);
-      const auto &p = analysis.centroids()[state.max_facet];
-      max_point_km.push_back({p[0] / 1e3, p[1] / 1e3, p[2] / 1e3});
-    }
-
-    // Map distances.
-    std::vector<double> map_RM;
-    if (context.has_option("map-distances"))
-      map_RM = parse_distance_list("map-distances", context.options.at("map-distances"));
-    else {
-      const double outer = distances_RM.front(), inner = distances_RM.back();
-      map_RM.push_back(outer);
-      const double lift_RM = lift.distance ? *lift.distance / R1 : 0.0;
-      if (lift_RM < outer && lift_RM > inner)
-        map_RM.push_back(std::round(lift_RM * 1000) / 1000);
-      if (inner < outer)
-        map_RM.push_back(inner);
-    }
+    SurfaceRecord record;
+    record.search = lift_off_search(surface, R1, setup.orbit.start_distance);
+    const auto lift = find_lift_off(analysis, record.search);
+    const SurfaceCurve curve = surface_curve(analysis, curve_distances(context, setup.orbit), R1);
+    const std::vector<double> map_RM = map_distances(context, curve.distances_RM, lift, R1);
 
     const auto &out = context.output_directory;
     write_mesh(out / "surface-mesh.txt", surface);
-    {
-      std::ostringstream csv;
-      csv << "d_RM,slope_fraction,max_outward_acceleration_m_s2\n";
-      csv.precision(10);
-      for (std::size_t i = 0; i < distances_RM.size(); ++i)
-        csv << distances_RM[i] << "," << slope_fraction[i] << "," << max_outward[i] << "\n";
-      write_file_atomically(out / "surface-curve.csv", csv.str());
-    }
-    Json maps = Json::array();
-    for (double d : map_RM) {
-      const auto state = analysis.at(d * R1);
-      std::ostringstream csv;
-      // lift_candidate = 0: a sliver facet left out of the d_lift search (SurfaceAnalysis).
-      csv << "slope_deg,normal_acceleration_m_s2,acceleration_m_s2,lift_candidate\n";
-      csv.precision(8);
-      for (std::size_t t = 0; t < state.slope.size(); ++t)
-        csv << state.slope[t] / constants::deg << "," << state.normal_acceleration[t] << ","
-            << state.net_acceleration[t].norm() << "," << (analysis.excluded()[t] ? 0 : 1) << "\n";
-      const std::string tag = distance_tag(d);
-      write_file_atomically(out / ("surface-" + tag + ".csv"), csv.str());
-      Json m = Json::object();
-      m["d_RM"] = d;
-      m["data"] = "surface-" + tag + ".csv";
-      m["picture"] = "surface-" + tag + ".png";
-      m["slope_fraction"] = state.slope_fraction;
-      m["max_outward_acceleration_m_s2"] = state.max_normal_acceleration;
-      maps.push_back(m);
-    }
+    write_curve(out / "surface-curve.csv", curve);
+    record.system = &system;
+    record.loads = &case_loads;
+    record.analysis = &analysis;
+    record.lift = &lift;
+    record.d_strip = analytic::strip_distance(system.ellipsoid);
+    record.d_strip_full = analytic::strip_distance_full(system.ellipsoid);
+    record.curve = &curve;
+    record.maps = write_maps(analysis, map_RM, R1, out);
+    record.self_gravity_seconds = gravity_seconds;
+    write_json_file(out / "surface.json", surface_summary(record));
 
-    Json j = Json::object();
-    j["body"] = system.body.name;
-    j["primary"] = system.primary.name;
-    j["n_facets"] = static_cast<unsigned long>(surface.n_triangles());
-    j["self_gravity"] = case_loads.self_gravity->describe();
-    j["orbital_field"] = case_loads.orbital_field->describe();
-    j["centre_of_mass_body_km"] =
-        std::array<double, 3>{centre[0] / 1e3, centre[1] / 1e3, centre[2] / 1e3};
-    j["friction_angle_deg"] = system.material.friction_angle / constants::deg;
-    j["d_lift_RM"] = lift.distance ? Json(*lift.distance / R1) : Json();
-    j["d_lift_km"] = lift.distance ? Json(*lift.distance / 1e3) : Json();
-    j["d_lift_status"] = lift.explanation();
-    j["d_lift_tolerance_RM"] = tolerance / R1;
-    j["d_lift_search_range_RM"] = std::array<double, 2>{search_min / R1, search_max / R1};
-    j["lift_point_body_km"] =
-        std::array<double, 3>{lift.point[0] / 1e3, lift.point[1] / 1e3, lift.point[2] / 1e3};
-    j["lift_facet"] = static_cast<unsigned long>(lift.facet);
-    j["n_facets_excluded_from_lift"] = static_cast<unsigned long>(analysis.n_excluded());
-    j["d_strip_RM"] = d_strip / R1;
-    j["d_strip_full_RM"] = d_strip_full / R1;
-    j["deeve_km"] = std::array<double, 3>{system.ellipsoid.a / 1e3, system.ellipsoid.b / 1e3,
-                                          system.ellipsoid.c / 1e3};
-    j["deeve_source"] = system.deeve_source;
-    j["distances_RM"] = distances_RM;
-    j["slope_fraction"] = slope_fraction;
-    j["max_outward_acceleration_m_s2"] = max_outward;
-    Json where = Json::array();
-    for (const auto &p : max_point_km)
-      where.push_back(Json(p));
-    j["max_outward_point_body_km"] = where;
-    j["maps"] = maps;
-    j["self_gravity_seconds"] = gravity_seconds;
-    write_file_atomically(out / "surface.json", j.dump());
-
-    print_table(system, analysis, lift, d_strip, d_strip_full, distances_RM, slope_fraction,
-                max_outward, case_loads.self_gravity->describe(), gravity_seconds);
+    print_table(system, analysis, lift, record.d_strip, record.d_strip_full, curve.distances_RM,
+                curve.slope_fraction, curve.max_outward, case_loads.self_gravity->describe(),
+                gravity_seconds);
+    const loads::Vec3 centre = case_loads.centre_of_mass;
     if (centre.norm() > 0)
       std::printf("  (tide and rotation about the layered body's centre of mass (%.3f, %.3f, "
                   "%.3f) km)\n",
                   centre[0] / 1e3, centre[1] / 1e3, centre[2] / 1e3);
-
-    if (!context.has_option("no-plots")) {
-      const std::string title = system.body.name + " around " + system.primary.name;
-      const std::string friction = std::to_string(system.material.friction_angle / constants::deg);
-      for (double d : map_RM) {
-        const std::string tag = distance_tag(d);
-        run_plot_script("surface_map.py", {(out / "surface-mesh.txt").string(),
-                                           (out / ("surface-" + tag + ".csv")).string(),
-                                           (out / ("surface-" + tag + ".png")).string(),
-                                           title + ", d = " + tag + " " + unit(system), friction});
-      }
-      run_plot_script("surface_curve.py",
-                      {(out / "surface-curve.csv").string(), (out / "surface-curve.png").string(),
-                       std::to_string(d_strip / R1),
-                       lift.distance ? std::to_string(*lift.distance / R1) : std::string("nan"),
-                       friction, title, unit(system)});
-    }
+    if (!context.has_option("no-plots"))
+      draw_pictures(system, lift, record.d_strip, map_RM, out);
     std::cout << "\nwrote " << (out / "surface.json").string() << " and the maps in "
               << out.string() << " (" << seconds_since(t_start) << " s)\n";
     return 0;
   }
 
 private:
+  static void draw_pictures(const CaseSystem &system, const loads::LiftOff &lift, double d_strip,
+                            const std::vector<double> &map_RM, const std::filesystem::path &out) {
+    const double R1 = system.primary.radius;
+    const std::string title = system.body.name + " around " + system.primary.name;
+    const std::string friction = std::to_string(system.material.friction_angle / constants::deg);
+    for (double d : map_RM) {
+      const std::string tag = distance_tag(d);
+      run_plot_script("surface_map.py", {(out / "surface-mesh.txt").string(),
+                                         (out / ("surface-" + tag + ".csv")).string(),
+                                         (out / ("surface-" + tag + ".png")).string(),
+                                         title + ", d = " + tag + " " + unit(system), friction});
+    }
+    run_plot_script("surface_curve.py",
+                    {(out / "surface-curve.csv").string(), (out / "surface-curve.png").string(),
+                     std::to_string(d_strip / R1),
+                     lift.distance ? std::to_string(*lift.distance / R1) : std::string("nan"),
+                     friction, title, unit(system)});
+  }
+
   static std::string unit(const CaseSystem &system) {
     return system.primary.name.empty() ? std::string("primary radii")
                                        : "R_" + system.primary.name.substr(0, 1);

@@ -2,12 +2,13 @@
 // process, a failing variant is recorded and the others go on; table.csv collects them.
 #include "analytic/holsapple.h"
 #include "app/case_parameters.h"
-#include "app/case_system.h"
+#include "app/case_setup.h"
 #include "app/command.h"
 #include "app/json.h"
 #include "app/parameter_file.h"
 #include "app/plotting.h"
 #include "app/subprocess_runner.h"
+#include "app/summaries/sweep_table.h"
 
 #include <cmath>
 #include <iostream>
@@ -30,20 +31,67 @@ std::vector<std::string> split(const std::string &text, char separator) {
   return parts;
 }
 
-std::string csv_field(const std::string &s) {
-  std::string out = "\"";
-  for (char c : s)
-    out += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+/// The variants: every combination of the value lists (grid) or their i-th values (zip); each
+/// holds one value per swept parameter.
+std::vector<std::vector<std::string>>
+expand_variants(const std::vector<std::vector<std::string>> &values, bool zip) {
+  std::vector<std::vector<std::string>> variants;
+  if (zip) {
+    for (std::size_t k = 0; k < values.front().size(); ++k) {
+      std::vector<std::string> v;
+      for (const auto &list : values)
+        v.push_back(list[k]);
+      variants.push_back(v);
+    }
+  } else {
+    variants.push_back({});
+    for (const auto &list : values) {
+      std::vector<std::vector<std::string>> next;
+      for (const auto &partial : variants)
+        for (const auto &value : list) {
+          auto v = partial;
+          v.push_back(value);
+          next.push_back(v);
+        }
+      variants = next;
+    }
+  }
+  return variants;
 }
 
-std::string number(const std::optional<double> &v) {
-  if (!v)
-    return "";
-  std::ostringstream s;
-  s.precision(8);
-  s << *v;
-  return s.str();
+/// holsapple-curve.csv: Holsapple's volume-averaged d_disrupt along the first swept parameter
+/// `name` over the range of its `values`, when they are numeric (else the header only).
+std::string holsapple_curve(const std::filesystem::path &case_file,
+                            const std::vector<std::string> &fixed, const std::string &name,
+                            const std::vector<std::string> &values) {
+  std::ostringstream curve;
+  curve << "value,d_disrupt_RM\n";
+  try {
+    std::vector<double> numeric;
+    for (const auto &v : values)
+      numeric.push_back(std::stod(v));
+    const double lo = *std::min_element(numeric.begin(), numeric.end());
+    const double hi = *std::max_element(numeric.begin(), numeric.end());
+    for (int i = 0; i <= 40 && hi > lo; ++i) {
+      const double value = lo + (hi - lo) * i / 40;
+      try {
+        auto overrides = fixed;
+        overrides.push_back(name + "=" + std::to_string(value));
+        const CaseSystem system = read_case_setup(case_file, overrides).system;
+        const analytic::DruckerPragerCone cone{system.material.k_per_cohesion(),
+                                               system.material.cone().s};
+        const double R = system.primary.radius;
+        const auto d = analytic::disruption_distance(
+            system.ellipsoid, cone, system.material.cohesion, R + system.ellipsoid.a, 100 * R);
+        curve << value << "," << (d.distance ? std::to_string(*d.distance / R) : "") << "\n";
+      } catch (const InputError &) {
+        // An impossible value (the sweep records that variant as failed): no curve point.
+      }
+    }
+  } catch (const std::exception &) {
+    // Not a numeric parameter (e.g. a shape file): no curve.
+  }
+  return curve.str();
 }
 
 } // namespace
@@ -125,35 +173,13 @@ int SweepCommand::run(const CommandContext &context) const {
   // Check every override against the case's declarations before any work.
   {
     dealii::ParameterHandler check;
-    declare_case_parameters(check);
     std::vector<std::string> all = fixed;
     for (std::size_t i = 0; i < names.size(); ++i)
       all.push_back(names[i] + "=" + values[i].front());
-    read_parameter_file(check, case_file, all);
+    read_case_parameters(check, case_file, all);
   }
 
-  // Expand the variants.
-  std::vector<std::vector<std::string>> variants; // chosen value per swept parameter
-  if (zip) {
-    for (std::size_t k = 0; k < values.front().size(); ++k) {
-      std::vector<std::string> v;
-      for (const auto &list : values)
-        v.push_back(list[k]);
-      variants.push_back(v);
-    }
-  } else {
-    variants.push_back({});
-    for (const auto &list : values) {
-      std::vector<std::vector<std::string>> next;
-      for (const auto &partial : variants)
-        for (const auto &value : list) {
-          auto v = partial;
-          v.push_back(value);
-          next.push_back(v);
-        }
-      variants = next;
-    }
-  }
+  const auto variants = expand_variants(values, zip); // chosen value per swept parameter
   unsigned jobs = 1;
   if (context.has_option("j"))
     jobs = static_cast<unsigned>(std::stoul(context.options.at("j")));
@@ -177,72 +203,27 @@ int SweepCommand::run(const CommandContext &context) const {
             << std::endl;
   run_children(children, jobs);
 
-  std::ostringstream table;
-  table << "case";
-  for (const auto &n : names)
-    table << "," << csv_field(n);
-  table << ",status,exit_code,d_onset_RM,d_collapse_outer_RM,d_collapse_inner_RM,d_strip_RM,"
-           "d_disrupt_RM,d_lift_RM,wall_s,error\n";
+  std::vector<SweepVariant> results;
   unsigned failed = 0;
   for (std::size_t k = 0; k < children.size(); ++k) {
     const auto folder = context.output_directory / ("case-" + std::to_string(k));
-    const bool ok = children[k].exit_code == 0;
+    SweepVariant v;
+    v.values = variants[k];
+    v.exit_code = children[k].exit_code;
+    const bool ok = v.exit_code == 0;
     failed += ok ? 0 : 1;
-    const std::string summary_file = command == "run"        ? "summary.json"
-                                     : command == "analytic" ? "analytic.json"
-                                     : command == "surface"  ? "surface.json"
-                                                             : "dem-summary.json";
-    const std::string json = ok ? read_file(folder / summary_file) : std::string();
-    const auto collapse = json_pair(json, "d_collapse_RM");
-    table << k;
-    for (const auto &v : variants[k])
-      table << "," << csv_field(v);
-    table << "," << (ok ? "ok" : "failed") << "," << children[k].exit_code << ","
-          << number(json_number(json, "d_onset_RM")) << ","
-          << (collapse ? number(collapse->first) : "") << ","
-          << (collapse ? number(collapse->second) : "") << ","
-          << number(json_number(json, "d_strip_RM")) << ","
-          << number(json_number(json, "d_disrupt_RM")) << ","
-          << number(json_number(json, "d_lift_RM")) << "," << number(json_number(json, "wall_s"))
-          << "," << csv_field(ok ? "" : last_line(children[k].log)) << "\n";
-    std::cout << "  case " << k << ": " << (ok ? "ok" : "FAILED: " + last_line(children[k].log))
-              << std::endl;
+    if (ok)
+      v.summary = read_json_file(folder / sweep_summary_file(command));
+    else
+      v.error = last_line(children[k].log);
+    std::cout << "  case " << k << ": " << (ok ? "ok" : "FAILED: " + v.error) << std::endl;
+    results.push_back(std::move(v));
   }
   const auto table_file = context.output_directory / "table.csv";
-  write_file_atomically(table_file, table.str());
+  write_file_atomically(table_file, sweep_table(names, results));
 
-  // The Holsapple curve along the first swept parameter, when it is numeric.
-  std::ostringstream curve;
-  curve << "value,d_disrupt_RM\n";
-  try {
-    std::vector<double> numeric;
-    for (const auto &v : values.front())
-      numeric.push_back(std::stod(v));
-    const double lo = *std::min_element(numeric.begin(), numeric.end());
-    const double hi = *std::max_element(numeric.begin(), numeric.end());
-    for (int i = 0; i <= 40 && hi > lo; ++i) {
-      const double value = lo + (hi - lo) * i / 40;
-      try {
-        dealii::ParameterHandler variant;
-        declare_case_parameters(variant);
-        auto overrides = fixed;
-        overrides.push_back(names.front() + "=" + std::to_string(value));
-        read_parameter_file(variant, case_file, overrides);
-        const auto system = load_case_system(variant, case_file.parent_path());
-        const analytic::DruckerPragerCone cone{system.material.k_per_cohesion(),
-                                               system.material.cone().s};
-        const double R = system.primary.radius;
-        const auto d = analytic::disruption_distance(
-            system.ellipsoid, cone, system.material.cohesion, R + system.ellipsoid.a, 100 * R);
-        curve << value << "," << (d.distance ? std::to_string(*d.distance / R) : "") << "\n";
-      } catch (const InputError &) {
-        // An impossible value (the sweep records that variant as failed): no curve point.
-      }
-    }
-  } catch (const std::exception &) {
-    // Not a numeric parameter (e.g. a shape file): no curve.
-  }
-  write_file_atomically(context.output_directory / "holsapple-curve.csv", curve.str());
+  write_file_atomically(context.output_directory / "holsapple-curve.csv",
+                        holsapple_curve(case_file, fixed, names.front(), values.front()));
   std::cout << "wrote " << table_file.string() << " (" << failed << " of " << children.size()
             << " variants failed)" << std::endl;
   if (command == "run")

@@ -201,7 +201,7 @@ int main(int argc, char **argv) {
   std::printf("  d_first_loss_RM = %.4f\n  d_half_mass_RM  = %.4f\n", res.d_first_loss / RM,
               res.d_half_mass / RM);
   std::printf("  wall time = %.0f s (build %.0f s, protocol %.0f s), stop: %s\n", wall,
-              pile.build_seconds, res.wall, res.stop_reason.c_str());
+              pile.build_seconds, res.wall, dem::to_string(res.stop_reason).c_str());
   if (!res.records.empty()) {
     std::uint64_t steps = 0;
     for (const auto &r : res.records)

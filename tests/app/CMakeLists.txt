@@ -1,9 +1,9 @@
-# The app's own logic without the CLI: the Distance-tolerance rule (app/accuracy_target.*). The
-# app's sources are linked straight into the roche executable, so the test compiles the file it
-# checks.
+# The app's own logic without the CLI, on the roche_app library: the Distance-tolerance rule
+# (app/accuracy_target.*), parsing a case once (app/case_setup.*) with the accuracy target
+# resolved for the finite-element model, the JSON layout, the summary writers and the readers
+# of child summaries (critical cohesion, sweep table).
 roche_add_gtest(test_app
-  SOURCES test_accuracy_target.cc ${PROJECT_SOURCE_DIR}/app/accuracy_target.cc
-  LIBS roche_base roche_mesh roche_solver
+  SOURCES test_accuracy_target.cc test_case_setup.cc test_json.cc test_summaries.cc
+  LIBS roche_app_whole
   DEALII
   LABELS app)
-target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})

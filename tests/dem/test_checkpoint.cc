@@ -112,8 +112,8 @@ TEST(DemCheckpoint, ResumedRunEqualsUninterruptedRun) {
       first_loss_orbit = r.orbit;
   }
   const auto n = static_cast<unsigned>(ra.records.size());
-  std::printf("[dem]   A: %s after %u orbits, first loss in orbit %u\n", ra.stop_reason.c_str(), n,
-              first_loss_orbit);
+  std::printf("[dem]   A: %s after %u orbits, first loss in orbit %u\n",
+              roche::dem::to_string(ra.stop_reason).c_str(), n, first_loss_orbit);
   // The run must cross the interesting boundaries: a shrink pending before the first loss, and
   // the first loss itself before the last orbit.
   ASSERT_GE(first_loss_orbit, 3u);
@@ -140,7 +140,7 @@ TEST(DemCheckpoint, ResumedRunEqualsUninterruptedRun) {
       ++written;
     };
     const auto rb = b.run();
-    EXPECT_EQ(rb.stop_reason, "maximum number of orbits");
+    EXPECT_EQ(rb.stop_reason, roche::dem::StopReason::maximum_orbits);
     EXPECT_EQ(written, 1u);
     ASSERT_EQ(rb.records.size(), k);
     splits.push_back({"stopped after orbit 2", temp_file("checkpoint-b"), k});

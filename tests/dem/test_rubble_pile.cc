@@ -81,7 +81,7 @@ TEST(DemRubblePile, FirstLossNearLongAxis) {
                 r.event ? " event" : "");
   };
   const auto res = protocol.run();
-  ASSERT_FALSE(std::isnan(res.d_first_loss)) << res.stop_reason;
+  ASSERT_FALSE(std::isnan(res.d_first_loss)) << roche::dem::to_string(res.stop_reason);
   ASSERT_FALSE(res.first_loss_angles.empty());
   std::vector<double> angles = res.first_loss_angles;
   std::sort(angles.begin(), angles.end());

@@ -1,0 +1,36 @@
+#include "app/case_setup.h"
+
+#include "app/case_parameters.h"
+#include "app/parameter_file.h"
+
+namespace roche::app {
+
+CaseSetup parse_case_setup(dealii::ParameterHandler &prm,
+                           const std::filesystem::path &case_directory) {
+  CaseSetup setup;
+  setup.case_directory = case_directory;
+  setup.system = load_case_system(prm, case_directory);
+  setup.orbit.parse_parameters(prm);
+  setup.output.parse_parameters(prm);
+  setup.mesh.parse_parameters(prm);
+  setup.loads.parse_parameters(prm, case_directory);
+  setup.solver.parse_parameters(prm);
+  setup.accuracy.parse_parameters(prm);
+  setup.dem.parse_parameters(prm);
+  return setup;
+}
+
+void read_case_parameters(dealii::ParameterHandler &prm, const std::filesystem::path &case_file,
+                          const std::vector<std::string> &overrides) {
+  declare_case_parameters(prm);
+  read_parameter_file(prm, case_file, overrides);
+}
+
+CaseSetup read_case_setup(const std::filesystem::path &case_file,
+                          const std::vector<std::string> &overrides) {
+  dealii::ParameterHandler prm;
+  read_case_parameters(prm, case_file, overrides);
+  return parse_case_setup(prm, case_file.parent_path());
+}
+
+} // namespace roche::app

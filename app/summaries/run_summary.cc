@@ -1,0 +1,106 @@
+#include "app/summaries/run_summary.h"
+
+#include <vector>
+
+namespace roche::app {
+
+namespace {
+
+Json optional_RM(const std::optional<double> &d, double R) {
+  return d ? Json(*d / R) : Json();
+}
+
+Json collapse_bracket(const solver::StepperState &state, double R) {
+  if (!state.first_failed)
+    return Json();
+  Json bracket = Json::array();
+  bracket.push_back(optional_RM(state.last_converged, R));
+  bracket.push_back(*state.first_failed / R);
+  return bracket;
+}
+
+Json solver_json(const RunRecord &r) {
+  Json j = Json::object();
+  j["description"] = r.problem_description;
+  j["settings"] = r.solver->describe();
+  j["element_degree"] = r.solver->element_degree;
+  j["linear_solver"] = r.info->linear_solver;
+  j["n_processes"] = r.info->n_processes;
+  return j;
+}
+
+Json mesh_json(const RunRecord &r) {
+  const auto &info = *r.info;
+  Json j = Json::object();
+  j["n_cells"] = static_cast<unsigned long>(r.mesh->n_cells());
+  j["element_size_km"] = r.mesh->report.element_size / 1e3;
+  j["n_dofs"] = info.n_dofs;
+  j["mesh_volume_km3"] = info.volume / 1e9;
+  j["shape_volume_km3"] = r.system->shape.volume() / 1e9;
+  // Density used on the discrete geometry / the body's density (Mesh/Mass correction).
+  j["density_scale"] = info.density_scale;
+  j["mass_kg"] = info.mass;
+  j["centre_of_mass_km"] = std::vector<double>{
+      info.centre_of_mass[0] / 1e3, info.centre_of_mass[1] / 1e3, info.centre_of_mass[2] / 1e3};
+  return j;
+}
+
+} // namespace
+
+Json accuracy_target_json(const std::optional<ResolutionChoice> &resolution) {
+  if (!resolution)
+    return Json();
+  Json target = Json::object();
+  target["distance_tolerance_percent"] = 100 * resolution->tolerance;
+  target["element_degree"] = resolution->degree;
+  target["element_size_km"] = resolution->element_size / 1e3;
+  target["elements_across"] = resolution->elements_across;
+  target["predicted_dofs"] = resolution->predicted_dofs;
+  target["predicted_discretisation_error_percent"] = 100 * resolution->discretisation_error;
+  target["collapse_tolerance_RM"] = resolution->collapse_tolerance;
+  target["compliance_divergence_factor"] = resolution->compliance_divergence;
+  target["compliance_bias_percent"] = 100 * resolution->compliance_bias;
+  target["choice"] = resolution->describe();
+  return target;
+}
+
+Json run_summary(const RunRecord &r) {
+  const auto &system = *r.system;
+  const auto &state = *r.state;
+  const auto &orbit = *r.orbit;
+  const auto &lift = *r.lift;
+  const double R = system.primary.radius;
+  Json summary = Json::object();
+  summary["case"] = r.case_name;
+  summary["body"] = system.body.name;
+  summary["primary"] = system.primary.name;
+  summary["material"] = system.material.describe();
+  summary["dp_matching"] = materials::to_string(system.material.matching);
+  summary["d_onset_RM"] = optional_RM(state.onset_distance, R);
+  summary["d_onset_bracket_RM"] =
+      state.onset_distance
+          ? Json(std::vector<double>{*state.onset_upper_bound / R, *state.onset_distance / R})
+          : Json();
+  summary["onset_threshold"] = orbit.onset_threshold;
+  summary["plastic_volume_fraction_after_ramp"] = state.fp_after_ramp;
+  summary["d_collapse_RM"] = collapse_bracket(state, R);
+  summary["collapse_criterion"] = state.collapse_criterion;
+  summary["collapse_tolerance_RM"] = orbit.minimum_step;
+  for (const char *key : {"d_strip_RM", "d_disrupt_RM", "d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM",
+                          "d_strip_full_RM"})
+    summary[key] = r.limits->at(key);
+  summary["d_lift_RM"] = optional_RM(lift.distance, R);
+  summary["d_lift_status"] = lift.explanation();
+  summary["lift_point_body_km"] =
+      std::vector<double>{lift.point[0] / 1e3, lift.point[1] / 1e3, lift.point[2] / 1e3};
+  summary["start_distance_RM"] = orbit.start_distance;
+  summary["end_distance_RM"] = orbit.end_distance;
+  summary["solver"] = solver_json(r);
+  summary["mesh"] = mesh_json(r);
+  summary["accuracy_target"] = accuracy_target_json(*r.resolution);
+  summary["n_attempts"] = state.next_index;
+  summary["wall_s"] = r.wall_seconds;
+  return summary;
+}
+
+} // namespace roche::app

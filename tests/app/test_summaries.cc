@@ -1,0 +1,161 @@
+// The summary writers (app/summaries/) and the readers of child summaries: what `roche run`
+// writes under the keys the critical-cohesion bisection and the sweep table read back, the
+// sweep table of variant summaries, the critical-cohesion files.
+#include "app/case_setup.h"
+#include "app/summaries/critical_cohesion_summary.h"
+#include "app/summaries/run_outcome.h"
+#include "app/summaries/run_summary.h"
+#include "app/summaries/sweep_table.h"
+#include "base/errors.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace roche::app {
+namespace {
+
+const std::filesystem::path ellipsoid_case =
+    std::filesystem::path(ROCHE_SOURCE_DIR) / "cases/phobos-ellipsoid/phobos-ellipsoid.prm";
+
+/// A run summary of the ellipsoid case for a stepper state (the rest fabricated, fixed).
+Json summary_for(const CaseSetup &setup, const solver::StepperState &state) {
+  static const Json limits = [] {
+    Json j = Json::object();
+    for (const char *key :
+         {"d_strip_RM", "d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM", "d_strip_full_RM"})
+      j[key] = 1.25;
+    j["d_disrupt_RM"] = Json();
+    return j;
+  }();
+  static const loads::LiftOff lift;
+  static const solver::ProblemInfo info;
+  static const mesh::TetMesh mesh;
+  static const std::optional<ResolutionChoice> resolution;
+  RunRecord r;
+  r.case_name = "phobos-ellipsoid";
+  r.system = &setup.system;
+  r.orbit = &setup.orbit;
+  r.solver = &setup.solver;
+  r.resolution = &resolution;
+  r.state = &state;
+  r.limits = &limits;
+  r.lift = &lift;
+  r.problem_description = "test";
+  r.info = &info;
+  r.mesh = &mesh;
+  r.wall_seconds = 12.5;
+  return run_summary(r);
+}
+
+TEST(RunSummary, FailureDistancesInPrimaryRadii) {
+  const CaseSetup setup = read_case_setup(ellipsoid_case, {});
+  const double R = setup.system.primary.radius;
+  solver::StepperState state;
+  state.onset_distance = 2.0 * R;
+  state.onset_upper_bound = 2.02 * R;
+  state.last_converged = 1.8 * R;
+  state.first_failed = 1.79 * R;
+  state.collapse_criterion = "Newton failed at the minimum step";
+  state.next_index = 42;
+  const Json j = Json::parse(to_text(summary_for(setup, state)));
+  EXPECT_EQ(j.at("case"), "phobos-ellipsoid");
+  EXPECT_EQ(j.at("primary"), "Mars");
+  EXPECT_DOUBLE_EQ(j.at("d_onset_RM").get<double>(), 2.0);
+  EXPECT_EQ(j.at("d_onset_bracket_RM"), Json::parse("[2.02, 2]"));
+  EXPECT_EQ(j.at("d_collapse_RM"), Json::parse("[1.8, 1.79]"));
+  EXPECT_EQ(j.at("collapse_criterion"), "Newton failed at the minimum step");
+  EXPECT_DOUBLE_EQ(j.at("d_strip_RM").get<double>(), 1.25);
+  EXPECT_TRUE(j.at("d_disrupt_RM").is_null());
+  EXPECT_TRUE(j.at("d_lift_RM").is_null());
+  EXPECT_EQ(j.at("start_distance_RM"), 2.76);
+  EXPECT_TRUE(j.at("accuracy_target").is_null());
+  EXPECT_EQ(j.at("n_attempts"), 42);
+  EXPECT_EQ(j.at("wall_s"), 12.5);
+  // The keys appear in the order the file has always had them.
+  std::vector<std::string> keys;
+  for (const auto &[key, value] : j.items())
+    keys.push_back(key);
+  ASSERT_GE(keys.size(), 8u);
+  EXPECT_EQ(keys[0], "case");
+  EXPECT_EQ(keys[5], "d_onset_RM");
+  EXPECT_EQ(keys.back(), "wall_s");
+  EXPECT_FALSE(survived_without_collapse(j));
+}
+
+TEST(RunOutcome, CriticalCohesionReadsTheCollapseBracket) {
+  const CaseSetup setup = read_case_setup(ellipsoid_case, {});
+  const double R = setup.system.primary.radius;
+  solver::StepperState survived;
+  EXPECT_TRUE(survived_without_collapse(Json::parse(to_text(summary_for(setup, survived)))));
+  solver::StepperState failed_at_once; // collapse in the first inward step: [null, d]
+  failed_at_once.first_failed = 2.7 * R;
+  const Json j = Json::parse(to_text(summary_for(setup, failed_at_once)));
+  EXPECT_EQ(j.at("d_collapse_RM"), Json::parse("[null, 2.7]"));
+  EXPECT_FALSE(survived_without_collapse(j));
+  EXPECT_THROW(survived_without_collapse(Json::parse(R"({"d_onset_RM": 2})")), ComputationError);
+  EXPECT_THROW(survived_without_collapse(Json()), ComputationError);
+}
+
+TEST(SweepTable, OneRowPerVariantFromItsSummary) {
+  SweepVariant a;
+  a.values = {"0.4", "a \"b\""};
+  a.summary = Json::parse(R"({"d_onset_RM": 2.123456789, "d_collapse_RM": [1.81, 1.8],
+      "d_strip_RM": 1.7, "d_disrupt_RM": null, "d_lift_RM": 1.95,
+      "solver": {"wall_s": 1}, "wall_s": 30.25})");
+  SweepVariant b;
+  b.values = {"40", "x"};
+  b.summary = Json::parse(R"({"d_collapse_RM": [null, 2.5], "wall_s": 3})");
+  SweepVariant c;
+  c.values = {"-1", "y"};
+  c.exit_code = 2;
+  c.error = "roche: error: Material/Cohesion (kPa) must be >= 0";
+  const std::string table = sweep_table({"Material/Cohesion (kPa)", "Body/Name"}, {a, b, c});
+  std::istringstream in(table);
+  std::string header, row_a, row_b, row_c, extra;
+  std::getline(in, header);
+  std::getline(in, row_a);
+  std::getline(in, row_b);
+  std::getline(in, row_c);
+  EXPECT_FALSE(std::getline(in, extra));
+  EXPECT_EQ(header, "case,\"Material/Cohesion (kPa)\",\"Body/Name\",status,exit_code,d_onset_RM,"
+                    "d_collapse_outer_RM,d_collapse_inner_RM,d_strip_RM,d_disrupt_RM,d_lift_RM,"
+                    "wall_s,error");
+  // Numbers to 8 significant digits; the first wall_s in file order (the nested one).
+  EXPECT_EQ(row_a, "0,\"0.4\",\"a \"\"b\"\"\",ok,0,2.1234568,1.81,1.8,1.7,,1.95,1,\"\"");
+  EXPECT_EQ(row_b, "1,\"40\",\"x\",ok,0,,,2.5,,,,3,\"\"");
+  EXPECT_EQ(row_c, "2,\"-1\",\"y\",failed,2,,,,,,,,"
+                   "\"roche: error: Material/Cohesion (kPa) must be >= 0\"");
+  EXPECT_EQ(sweep_summary_file("run"), "summary.json");
+  EXPECT_EQ(sweep_summary_file("dem"), "dem-summary.json");
+}
+
+TEST(CriticalCohesionSummary, RowsWithTheirBracket) {
+  const std::vector<CriticalCohesionRow> rows = {{2.2, 0.0, 0.1, 0.05}, {1.8, 1.5, 1.6, 2.25}};
+  EXPECT_EQ(critical_cohesion_csv(rows),
+            "d_RM,C_crit_FEM_kPa,C_crit_FEM_lower_kPa,"
+            "C_crit_Holsapple_kPa\n2.2,0.1,0,0.05\n1.8,1.6,1.5,2.25\n");
+  const Json j = critical_cohesion_summary(0.1, rows);
+  EXPECT_EQ(to_text(j), "{\n"
+                        "  \"tolerance_kPa\": 0.1,\n"
+                        "  \"rows\": [\n"
+                        "    {\n"
+                        "      \"d_RM\": 2.2,\n"
+                        "      \"C_crit_FEM_kPa\": 0.1,\n"
+                        "      \"C_crit_FEM_bracket_kPa\": [0, 0.1],\n"
+                        "      \"C_crit_Holsapple_kPa\": 0.05\n"
+                        "    },\n"
+                        "    {\n"
+                        "      \"d_RM\": 1.8,\n"
+                        "      \"C_crit_FEM_kPa\": 1.6,\n"
+                        "      \"C_crit_FEM_bracket_kPa\": [1.5, 1.6],\n"
+                        "      \"C_crit_Holsapple_kPa\": 2.25\n"
+                        "    }\n"
+                        "  ]\n"
+                        "}\n");
+}
+
+} // namespace
+} // namespace roche::app
