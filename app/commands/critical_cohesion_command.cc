@@ -32,6 +32,44 @@ std::vector<double> parse_distances(const std::string &text) {
     throw InputError("--distances needs at least one distance (primary radii)");
   return d;
 }
+
+/// Survival of each (d, C): a child `roche run` from the start orbit to d with cohesion C [kPa]
+/// that finds no collapse (1) or collapses (0). A child that fails is an error.
+std::vector<int> run_trials(const CommandContext &context,
+                            const std::vector<std::pair<double, double>> &trials, unsigned jobs) {
+  std::vector<ChildRun> children;
+  for (const auto &[d, C] : trials) {
+    char tag[64];
+    std::snprintf(tag, sizeof tag, "d%.4f-C%.4f", d, C);
+    const auto folder = context.output_directory / "trials" / tag;
+    std::filesystem::create_directories(folder);
+    ChildRun child;
+    child.arguments = {"run",
+                       "--output",
+                       folder.string(),
+                       "--set",
+                       "Orbit/End distance (primary radii)=" + std::to_string(d),
+                       "--set",
+                       "Material/Cohesion (kPa)=" + std::to_string(C),
+                       "--set",
+                       "Output/Plots=false"};
+    for (const auto &o : context.overrides)
+      child.arguments.insert(child.arguments.end(), {"--set", o});
+    child.arguments.push_back(std::filesystem::absolute(context.parameter_file).string());
+    child.log = folder / "log.txt";
+    children.push_back(child);
+  }
+  run_children(children, jobs);
+  std::vector<int> survived;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const auto folder = children[i].log.parent_path();
+    if (children[i].exit_code != 0)
+      throw ComputationError("trial run " + folder.string() +
+                             " failed: " + last_line(children[i].log));
+    survived.push_back(survived_without_collapse(read_json_file(folder / "summary.json")) ? 1 : 0);
+  }
+  return survived;
+}
 } // namespace
 
 class CriticalCohesionCommand : public Command {
@@ -76,41 +114,8 @@ int CriticalCohesionCommand::run(const CommandContext &context) const {
     throw InputError("--tolerance must be > 0 kPa");
   unsigned jobs = context.has_option("j") ? std::stoul(context.options.at("j")) : 1;
 
-  // Survival of one (d, C): a run from the start orbit to d that finds no collapse.
   auto trial_runs = [&](const std::vector<std::pair<double, double>> &trials) {
-    std::vector<ChildRun> children;
-    for (const auto &[d, C] : trials) {
-      char tag[64];
-      std::snprintf(tag, sizeof tag, "d%.4f-C%.4f", d, C);
-      const auto folder = context.output_directory / "trials" / tag;
-      std::filesystem::create_directories(folder);
-      ChildRun child;
-      child.arguments = {"run",
-                         "--output",
-                         folder.string(),
-                         "--set",
-                         "Orbit/End distance (primary radii)=" + std::to_string(d),
-                         "--set",
-                         "Material/Cohesion (kPa)=" + std::to_string(C),
-                         "--set",
-                         "Output/Plots=false"};
-      for (const auto &o : context.overrides)
-        child.arguments.insert(child.arguments.end(), {"--set", o});
-      child.arguments.push_back(std::filesystem::absolute(context.parameter_file).string());
-      child.log = folder / "log.txt";
-      children.push_back(child);
-    }
-    run_children(children, jobs);
-    std::vector<int> survived;
-    for (std::size_t i = 0; i < children.size(); ++i) {
-      const auto folder = children[i].log.parent_path();
-      if (children[i].exit_code != 0)
-        throw ComputationError("trial run " + folder.string() +
-                               " failed: " + last_line(children[i].log));
-      survived.push_back(survived_without_collapse(read_json_file(folder / "summary.json")) ? 1
-                                                                                            : 0);
-    }
-    return survived;
+    return run_trials(context, trials, jobs);
   };
 
   // Bisection, all distances in lockstep so -j runs them together.

@@ -74,6 +74,15 @@ dem::PileShape pile_shape(const CaseSystem &system) {
   return dem::PileShape::from_surface(system.shape.surface, system.shape.volume());
 }
 
+/// The key of the pile's inputs (DEM/Pile file and the checkpoint carry it).
+std::string pile_key(const CaseSystem &system, const dem::PileShape &shape,
+                     const dem::RubblePileSettings &pile_settings) {
+  const std::string shape_name =
+      (system.shape.ellipsoid_semiaxes ? std::string("ellipsoid") : system.shape.surface.source) +
+      " volume=" + std::to_string(shape.volume);
+  return dem::pile_key(pile_settings, shape_name);
+}
+
 void print_header(const CaseSystem &system, int threads) {
   std::cout << "DEM cross-check: " << system.body.name << " around " << system.primary.name << ", "
             << threads << " thread(s)" << std::endl;
@@ -169,6 +178,18 @@ private:
   std::ofstream steps_;
   double R1_;
 };
+
+/// A resumed run: the rows, summary entries and snapshots of the orbits its checkpoint holds.
+void restore_progress(const dem::ProtocolResult &res, const std::filesystem::path &out,
+                      DemStepsLog &steps, DemSummary &summary,
+                      std::vector<std::string> &snapshots) {
+  for (const auto &r : res.records)
+    steps.add(r, res.initial_mass);
+  summary.restore(res);
+  if (std::isfinite(res.d_first_loss) &&
+      std::filesystem::exists(out / "dem-snapshot-first_loss.csv"))
+    snapshots.push_back("first_loss");
+}
 
 /// Debris: osculating elements of every particle about the primary.
 void write_debris(const std::filesystem::path &file, const dem::DemSystem &sys,
@@ -302,11 +323,7 @@ int DemCommand::run(const CommandContext &context) const {
   auto pile_settings = dp.pile_settings(system.body.density);
   pile_settings.log = [](const std::string &m) { std::cout << m << std::endl; };
   print_header(system, threads);
-  // The keys of the pile's and the run's inputs (DEM/Pile file and the checkpoint carry them).
-  const std::string shape_name =
-      (system.shape.ellipsoid_semiaxes ? std::string("ellipsoid") : system.shape.surface.source) +
-      " volume=" + std::to_string(shape.volume);
-  const std::string key = dem::pile_key(pile_settings, shape_name);
+  const std::string key = pile_key(system, shape, pile_settings);
   dem::IntegratorSettings is;
   is.gravity = dp.gravity;
   is.gravity_refresh = dp.gravity_refresh;
@@ -348,15 +365,8 @@ int DemCommand::run(const CommandContext &context) const {
   // killed run wrote after its last checkpoint are dropped: they are computed again).
   DemStepsLog steps(out / "dem-steps.csv", R1);
   std::vector<std::string> snapshots;
-  if (resume) {
-    const auto &res = protocol.state().result;
-    for (const auto &r : res.records)
-      steps.add(r, res.initial_mass);
-    summary.restore(res);
-    if (std::isfinite(res.d_first_loss) &&
-        std::filesystem::exists(out / "dem-snapshot-first_loss.csv"))
-      snapshots.push_back("first_loss");
-  }
+  if (resume)
+    restore_progress(protocol.state().result, out, steps, summary, snapshots);
   steps.flush();
   summary.write(summary_file, segments());
 

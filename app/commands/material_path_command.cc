@@ -85,6 +85,58 @@ std::string number(double v) {
   return s.str();
 }
 
+/// material-path.png: the path with the cone (and residual cone, cut-off).
+void draw_path(const MaterialParameters &material, const PathParameters &path,
+               const std::filesystem::path &csv_file, const std::filesystem::path &png_file) {
+  const ConeConstants cone = material.cone();
+  const double p0 = path.confining_stress;
+  std::vector<std::string> args = {csv_file.string(),
+                                   png_file.string(),
+                                   "--k-kpa",
+                                   number(cone.k / 1e3),
+                                   "--s",
+                                   number(cone.s),
+                                   "--kind",
+                                   path.kind,
+                                   "--title",
+                                   path.kind + ", confining " + number(p0 / 1e3) + " kPa",
+                                   "--material",
+                                   material.describe()};
+  if (material.softening && material.matching != ConeMatching::native) {
+    args.push_back("--residual-k-kpa");
+    args.push_back(number(material.k_per_cohesion() * material.residual_cohesion / 1e3));
+  }
+  if (material.tension_cutoff) {
+    args.push_back("--cutoff-mean-kpa");
+    args.push_back(number(material.tension_cutoff_mean_stress / 1e3));
+  }
+  run_plot_script("material_path.py", args);
+  std::cout << "wrote " << png_file.string() << "\n";
+}
+
+/// The controls of step at path parameter t in (0, 1] from the confined state e0 (confining
+/// stress p0); `control` is the controlled strain (or shear) of the step.
+MixedControl path_control(const PathParameters &path, const Strain &e0, double p0, double t,
+                          double &control) {
+  MixedControl c = MixedControl::all_strain(e0);
+  if (path.kind == "triaxial compression" || path.kind == "triaxial extension") {
+    control = (path.kind == "triaxial compression" ? -1 : 1) * path.maximum_strain * t;
+    c.control[0] = c.control[1] = Control::stress;
+    c.value[0] = c.value[1] = -p0;
+    c.value[2] = e0[2][2] + control;
+  } else if (path.kind == "hydrostatic tension") {
+    control = path.maximum_strain * t;
+    for (unsigned int d = 0; d < 3; ++d)
+      c.value[d] = e0[d][d] + control / 3;
+  } else { // simple shear, cyclic shear
+    control = path.maximum_strain * (path.kind == "simple shear" ? t : triangle(t * path.cycles));
+    c.control[1] = Control::stress;
+    c.value[1] = -p0;
+    c.value[3] = control / 2; // tensor component eps_xy = gamma_xy / 2
+  }
+  return c;
+}
+
 } // namespace
 
 class MaterialPathCommand : public Command {
@@ -154,25 +206,9 @@ public:
     int first_yield = -1;
     double peak_q = sqrt_j2(driver.result().stress);
     for (unsigned int i = 1; i <= path.steps; ++i) {
-      const double t = static_cast<double>(i) / path.steps;
-      MixedControl c = MixedControl::all_strain(e0);
       double control = 0;
-      if (path.kind == "triaxial compression" || path.kind == "triaxial extension") {
-        control = (path.kind == "triaxial compression" ? -1 : 1) * path.maximum_strain * t;
-        c.control[0] = c.control[1] = Control::stress;
-        c.value[0] = c.value[1] = -p0;
-        c.value[2] = e0[2][2] + control;
-      } else if (path.kind == "hydrostatic tension") {
-        control = path.maximum_strain * t;
-        for (unsigned int d = 0; d < 3; ++d)
-          c.value[d] = e0[d][d] + control / 3;
-      } else { // simple shear, cyclic shear
-        control =
-            path.maximum_strain * (path.kind == "simple shear" ? t : triangle(t * path.cycles));
-        c.control[1] = Control::stress;
-        c.value[1] = -p0;
-        c.value[3] = control / 2; // tensor component eps_xy = gamma_xy / 2
-      }
+      const MixedControl c =
+          path_control(path, e0, p0, static_cast<double>(i) / path.steps, control);
       try {
         driver.step(c);
       } catch (const ComputationError &e) {
@@ -209,30 +245,7 @@ public:
                 << " kPa; Drucker-Prager closed form " << limit / 1e3 << " kPa\n";
     }
 
-    // Picture: cone (and residual cone, cut-off) for the plot script.
-    const auto png_file = context.output_directory / "material-path.png";
-    std::vector<std::string> args = {csv_file.string(),
-                                     png_file.string(),
-                                     "--k-kpa",
-                                     number(cone.k / 1e3),
-                                     "--s",
-                                     number(cone.s),
-                                     "--kind",
-                                     path.kind,
-                                     "--title",
-                                     path.kind + ", confining " + number(p0 / 1e3) + " kPa",
-                                     "--material",
-                                     material.describe()};
-    if (material.softening && material.matching != ConeMatching::native) {
-      args.push_back("--residual-k-kpa");
-      args.push_back(number(material.k_per_cohesion() * material.residual_cohesion / 1e3));
-    }
-    if (material.tension_cutoff) {
-      args.push_back("--cutoff-mean-kpa");
-      args.push_back(number(material.tension_cutoff_mean_stress / 1e3));
-    }
-    run_plot_script("material_path.py", args);
-    std::cout << "wrote " << png_file.string() << "\n";
+    draw_path(material, path, csv_file, context.output_directory / "material-path.png");
     return 0;
   }
 };

@@ -288,7 +288,8 @@ def run(ctx, shared):
                      f"section 3 gives for d_collapse a {estimate(collapse)}"
                      + (f", for d_onset a {estimate(onset)}" if onset else "") + ".")
     md = ["## 4. The `Accuracy/Distance tolerance (%)` model\n",
-          "`roche run` with `Accuracy/Distance tolerance (%) = τ` (default 0 = off) chooses the "
+          "`roche run` (and `roche solve`, which builds the same model) with "
+          "`Accuracy/Distance tolerance (%) = τ` (default 0 = off) chooses the "
           "settings from this study (app/accuracy_target.cc, constants below). The tolerance is "
           "split: τ/2 for the discretisation, τ/4 for the collapse criterion, τ/4 for the "
           "collapse bracket.\n",

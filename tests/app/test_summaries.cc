@@ -30,10 +30,10 @@ Json summary_for(const CaseSetup &setup, const solver::StepperState &state) {
     j["d_disrupt_RM"] = Json();
     return j;
   }();
-  static const loads::LiftOff lift;
-  static const solver::ProblemInfo info;
-  static const mesh::TetMesh mesh;
-  static const std::optional<ResolutionChoice> resolution;
+  static const loads::LiftOff lift{};
+  static const solver::ProblemInfo info{};
+  static const mesh::TetMesh mesh{};
+  static const std::optional<ResolutionChoice> resolution{};
   RunRecord r;
   r.case_name = "phobos-ellipsoid";
   r.system = &setup.system;
