@@ -123,7 +123,7 @@ void AccuracyParameters::declare_parameters(dealii::ParameterHandler &prm) {
       "study "
       "(docs/performance.md), tighten 'Orbit/Collapse tolerance' and raise 'Orbit/Compliance "
       "divergence factor' where their share of the tolerance requires it, overriding those four "
-      "parameters, and reports the choice. A shape file gets P2 (the degree the real-shape "
+      "parameters, and report the choice. A shape file gets P2 (the degree the real-shape "
       "error was measured with). d_onset converges more slowly than d_collapse "
       "(docs/performance.md section 3). A tolerance the model cannot reach is an error.");
   prm.leave_subsection();
