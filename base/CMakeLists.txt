@@ -1,4 +1,7 @@
-# roche_base: error types and physical constants shared by every module (header only).
-add_library(roche_base INTERFACE)
-target_include_directories(roche_base INTERFACE ${PROJECT_SOURCE_DIR})
-target_compile_features(roche_base INTERFACE cxx_std_17)
+# roche_base: error types and physical constants shared by every module, the one binary file
+# format (checkpoints, mesh cache) and input keys.
+add_library(roche_base STATIC binary_archive.cc input_key.cc)
+target_include_directories(roche_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(roche_base PUBLIC cxx_std_17)
+target_link_libraries(roche_base PRIVATE ZLIB::ZLIB)
+target_compile_options(roche_base PRIVATE -Wall -Wextra)

@@ -1,389 +1,266 @@
 #include "dem/checkpoint.h"
 
+#include "base/binary_archive.h"
 #include "base/errors.h"
 
-#include <cstring>
-#include <fstream>
-#include <iterator>
+#include <map>
 #include <sstream>
 #include <type_traits>
 
 namespace roche::dem {
 
 namespace {
-constexpr char magic[] = "roche-dem-checkpoint 1\n";
-constexpr char end_marker[] = "end of checkpoint";
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are written as doubles");
+constexpr const char *kind = "dem-checkpoint";
+constexpr std::uint32_t kind_version = 1;
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are stored as doubles");
 
-/// Appends plain values to a byte buffer.
-class Writer {
+// One description of the layout, walked in both directions: `Save` puts each field into the
+// archive, `Load` gets it back (so writing and reading cannot drift apart). Lists of structs are
+// stored as one column per member.
+class Save {
 public:
+  explicit Save(ArchiveWriter &w)
+      : w_(w) {}
   template <class T>
-  void put(const T &v) {
-    static_assert(std::is_arithmetic_v<T>, "plain numbers only");
-    raw(&v, sizeof(T));
+  void value(const std::string &name, const T &v) {
+    if constexpr (std::is_same_v<T, Vec3>)
+      w_.put_array<double>(name, v.data(), 3);
+    else
+      w_.put(name, v);
   }
-  void flag(bool b) { put<std::uint8_t>(b ? 1 : 0); }
-  void vec3(const Vec3 &v) { raw(v.data(), sizeof(Vec3)); }
-  void text(const std::string &s) {
-    put<std::uint64_t>(s.size());
-    raw(s.data(), s.size());
-  }
+  void text(const std::string &name, const std::string &v) { w_.put_string(name, v); }
   template <class T>
-  void array(const std::vector<T> &v) {
-    put<std::uint64_t>(v.size());
-    raw(v.data(), v.size() * sizeof(T));
+  void array(const std::string &name, const std::vector<T> &v) {
+    if constexpr (std::is_same_v<T, Vec3>)
+      w_.put_array<double>(name, v.empty() ? nullptr : v.data()->data(), 3 * v.size());
+    else
+      w_.put_array(name, v);
   }
-  const std::string &bytes() const { return buf_; }
+  /// Member `member(element)` of every element of `list`.
+  template <class List, class Member>
+  void column(const std::string &name, const List &list, Member member) {
+    using T = std::decay_t<decltype(member(list.front()))>;
+    std::vector<std::conditional_t<std::is_same_v<T, bool>, std::uint8_t, T>> values;
+    values.reserve(list.size());
+    for (const auto &e : list)
+      values.push_back(member(e));
+    array(name, values);
+  }
 
 private:
-  void raw(const void *p, std::size_t n) { buf_.append(static_cast<const char *>(p), n); }
-  std::string buf_;
+  ArchiveWriter &w_;
 };
 
-/// Reads them back; every read checks that the bytes are there.
-class Reader {
+class Load {
 public:
-  Reader(std::string bytes, std::string file)
-      : buf_(std::move(bytes))
-      , file_(std::move(file)) {}
+  explicit Load(const ArchiveReader &r)
+      : r_(r) {}
   template <class T>
-  T get() {
-    static_assert(std::is_arithmetic_v<T>, "plain numbers only");
-    T v;
-    raw(&v, sizeof(T));
-    return v;
+  void value(const std::string &name, T &v) {
+    if constexpr (std::is_same_v<T, Vec3>)
+      r_.get_array<double>(name, v.data(), 3);
+    else if constexpr (std::is_same_v<T, bool>)
+      v = r_.get_flag(name);
+    else
+      v = r_.get<T>(name);
   }
-  bool flag() {
-    const auto b = get<std::uint8_t>();
-    if (b > 1)
-      malformed();
-    return b == 1;
-  }
-  Vec3 vec3() {
-    Vec3 v;
-    raw(v.data(), sizeof(Vec3));
-    return v;
-  }
-  std::string text() {
-    std::string s(count(1), '\0');
-    raw(s.data(), s.size());
-    return s;
-  }
+  void text(const std::string &name, std::string &v) { v = r_.get_string(name); }
   template <class T>
-  std::vector<T> array() {
-    std::vector<T> v(count(sizeof(T)));
-    raw(v.data(), v.size() * sizeof(T));
-    return v;
+  void array(const std::string &name, std::vector<T> &v) {
+    if constexpr (std::is_same_v<T, Vec3>) {
+      const auto d = r_.get_array<double>(name);
+      if (d.size() % 3 != 0)
+        r_.malformed("section '" + name + "' is not a list of vectors");
+      v.resize(d.size() / 3);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] = Vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+    } else {
+      v = r_.get_array<T>(name);
+    }
   }
-  /// A count of elements of `size` bytes, no more than the bytes left could hold (a corrupt
-  /// count must not allocate gigabytes).
-  std::size_t count(std::size_t size) {
-    const auto n = get<std::uint64_t>();
-    if (n > (buf_.size() - pos_) / size)
-      truncated();
-    return static_cast<std::size_t>(n);
+  /// The list takes the column's length; every column of one list must have the same.
+  template <class List, class Member>
+  void column(const std::string &name, List &list, Member member) {
+    using T = std::decay_t<decltype(member(list.front()))>;
+    std::vector<std::conditional_t<std::is_same_v<T, bool>, std::uint8_t, T>> values;
+    array(name, values);
+    if (lengths_.count(&list) && lengths_[&list] != values.size())
+      r_.malformed("the columns of '" + name + "' have different lengths");
+    lengths_[&list] = values.size();
+    list.resize(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+      member(list[i]) = static_cast<T>(values[i]);
   }
-  bool at_end() const { return pos_ == buf_.size(); }
-  [[noreturn]] void truncated() const {
-    throw InputError("DEM: the checkpoint " + file_ + " is truncated or malformed");
-  }
-  [[noreturn]] void malformed() const { truncated(); }
+  [[noreturn]] void malformed(const std::string &what) const { r_.malformed(what); }
 
 private:
-  void raw(void *p, std::size_t n) {
-    if (n > buf_.size() - pos_)
-      truncated();
-    if (n > 0)
-      std::memcpy(p, buf_.data() + pos_, n);
-    pos_ += n;
-  }
-  std::string buf_;
-  std::string file_;
-  std::size_t pos_ = 0;
+  const ArchiveReader &r_;
+  std::map<const void *, std::size_t> lengths_;
 };
 
-void put_particles(Writer &w, const Particles &p) {
-  w.array(p.x);
-  w.array(p.v);
-  w.array(p.w);
-  w.array(p.radius);
-  w.array(p.mass);
-  w.array(p.inertia);
-  w.array(p.alive);
+template <class A, class P>
+void visit_particles(A &a, P &p) {
+  a.array("particles/x", p.x);
+  a.array("particles/v", p.v);
+  a.array("particles/w", p.w);
+  a.array("particles/radius", p.radius);
+  a.array("particles/mass", p.mass);
+  a.array("particles/inertia", p.inertia);
+  a.array("particles/alive", p.alive);
 }
 
-Particles get_particles(Reader &r) {
-  Particles p;
-  p.x = r.array<Vec3>();
-  p.v = r.array<Vec3>();
-  p.w = r.array<Vec3>();
-  p.radius = r.array<double>();
-  p.mass = r.array<double>();
-  p.inertia = r.array<double>();
-  p.alive = r.array<std::uint8_t>();
+template <class A, class C>
+void visit_contacts(A &a, C &c) {
+  a.value("contacts/built", c.built);
+  a.column(
+      "contacts/first", c.pairs, [](auto &pr) -> auto & { return pr.first; });
+  a.column(
+      "contacts/second", c.pairs, [](auto &pr) -> auto & { return pr.second; });
+  a.column(
+      "contacts/tangential", c.states, [](auto &s) -> auto & { return s.tangential; });
+  a.column(
+      "contacts/rolling", c.states, [](auto &s) -> auto & { return s.rolling; });
+  a.column(
+      "contacts/twisting", c.states, [](auto &s) -> auto & { return s.twisting; });
+  a.array("contacts/overlaps", c.overlaps);
+  a.array("contacts/x_at_build", c.x_at_build);
+  a.array("contacts/include_at_build", c.include_at_build);
+  a.value("contacts/n_rebuilds", c.n_rebuilds);
+}
+
+template <class A, class S>
+void visit_system(A &a, S &s) {
+  visit_particles(a, s.particles);
+  visit_contacts(a, s.contacts);
+  a.value("frame/has_primary", s.frame.has_primary);
+  a.value("frame/GM", s.frame.GM);
+  a.value("frame/primary_radius", s.frame.primary_radius);
+  a.value("frame/distance", s.frame.distance);
+  a.value("frame/omega", s.frame.omega);
+  a.value("system/time_step", s.time_step);
+  a.value("system/skin", s.skin);
+  a.array("system/gravity", s.gravity);
+  a.array("system/acc", s.acc);
+  a.array("system/alpha", s.alpha);
+  a.value("system/time", s.time);
+  a.value("system/steps", s.steps);
+  a.value("system/since_gravity", s.since_gravity);
+  a.value("system/removed", s.removed);
+  a.value("system/removed_mass", s.removed_mass);
+  auto &p = s.profile;
+  a.value("profile/neighbours", p.neighbours);
+  a.value("profile/contacts", p.contacts);
+  a.value("profile/gather", p.gather);
+  a.value("profile/gravity_build", p.gravity_build);
+  a.value("profile/gravity_walk", p.gravity_walk);
+  a.value("profile/integration", p.integration);
+  a.value("profile/steps", p.steps);
+  a.value("profile/gravity_evaluations", p.gravity_evaluations);
+  a.value("profile/rebuilds", p.rebuilds);
+}
+
+template <class A, class R>
+void visit_records(A &a, R &r) {
+#define ROCHE_RECORD_COLUMN(member)                                                                \
+  a.column(                                                                                        \
+      "records/" #member, r, [](auto &o) -> auto & { return o.member; })
+  ROCHE_RECORD_COLUMN(orbit);
+  ROCHE_RECORD_COLUMN(time);
+  ROCHE_RECORD_COLUMN(distance);
+  ROCHE_RECORD_COLUMN(period);
+  ROCHE_RECORD_COLUMN(steps);
+  ROCHE_RECORD_COLUMN(bound_mass);
+  ROCHE_RECORD_COLUMN(lost_mass);
+  ROCHE_RECORD_COLUMN(n_bound);
+  ROCHE_RECORD_COLUMN(n_removed);
+  ROCHE_RECORD_COLUMN(mean_contact_number);
+  ROCHE_RECORD_COLUMN(moments);
+  ROCHE_RECORD_COLUMN(max_moment_change);
+  ROCHE_RECORD_COLUMN(event);
+  ROCHE_RECORD_COLUMN(quiet);
+  ROCHE_RECORD_COLUMN(shrink);
+  ROCHE_RECORD_COLUMN(wall);
+#undef ROCHE_RECORD_COLUMN
+}
+
+template <class A, class S>
+void visit_protocol(A &a, S &s) {
+  a.value("protocol/started", s.started);
+  a.value("protocol/orbit", s.orbit);
+  a.value("protocol/distance", s.distance);
+  a.value("protocol/shrink", s.shrink);
+  a.value("protocol/holding", s.holding);
+  a.value("protocol/quiet", s.quiet);
+  a.value("protocol/prev_moments", s.prev_moments);
+  a.value("protocol/prev_bound", s.prev_bound);
+  a.array("protocol/prev_member", s.prev_member);
+  auto &res = s.result;
+  visit_records(a, res.records);
+  a.value("result/initial_mass", res.initial_mass);
+  a.value("result/initial_particles", res.initial_particles);
+  a.value("result/initial_contact_number", res.initial_contact_number);
+  a.value("result/d_first_loss", res.d_first_loss);
+  a.value("result/t_first_loss", res.t_first_loss);
+  a.value("result/d_half_mass", res.d_half_mass);
+  a.value("result/t_half_mass", res.t_half_mass);
+  a.array("result/first_loss_angles", res.first_loss_angles);
+  a.array("result/first_loss_positions", res.first_loss_positions);
+  a.value("result/first_loss_region_angle_0", res.first_loss_region_angle[0]);
+  a.value("result/first_loss_region_angle_1", res.first_loss_region_angle[1]);
+  a.text("result/stop_reason", res.stop_reason);
+  a.value("result/wall", res.wall);
+}
+
+template <class A, class P>
+void visit_pile(A &a, P &p) {
+  a.value("pile/minimum_radius", p.minimum_radius);
+  a.value("pile/particle_density", p.particle_density);
+  a.value("pile/packing_fraction", p.packing_fraction);
+  a.value("pile/mean_contact_number", p.mean_contact_number);
+  a.value("pile/settling_particles", p.settling_particles);
+  a.value("pile/sphere_packing_fraction", p.sphere_packing_fraction);
+  a.value("pile/sphere_contact_number", p.sphere_contact_number);
+  a.value("pile/build_seconds", p.build_seconds);
+  a.value("pile/central_pressure", p.scales.central_pressure);
+  a.value("pile/reference_force", p.scales.reference_force);
+  a.value("pile/normal_stiffness", p.scales.normal_stiffness);
+  a.value("pile/contact_duration", p.scales.contact_duration);
+  a.value("pile/time_step", p.scales.time_step);
+}
+
+template <class A, class C>
+void visit_checkpoint(A &a, C &c) {
+  a.text("physics_key", c.key);
+  visit_pile(a, c.pile);
+  visit_system(a, c.system);
+  visit_protocol(a, c.protocol);
+  a.column(
+      "segments/wall", c.segments, [](auto &g) -> auto & { return g.wall; });
+  a.column(
+      "segments/orbits", c.segments, [](auto &g) -> auto & { return g.orbits; });
+}
+
+/// What DemSystem::restore() and OrbitProtocol::restore() need, checked here so that the
+/// error names the file.
+void check_consistent(const Checkpoint &c, const Load &load) {
+  const auto &s = c.system;
+  const auto &p = s.particles;
   const std::size_t n = p.x.size();
   if (n == 0 || p.v.size() != n || p.w.size() != n || p.radius.size() != n || p.mass.size() != n ||
       p.inertia.size() != n || p.alive.size() != n)
-    r.malformed();
-  return p;
-}
-
-void put_contacts(Writer &w, const ContactList::State &c) {
-  w.flag(c.built);
-  w.put<std::uint64_t>(c.pairs.size());
-  for (std::size_t k = 0; k < c.pairs.size(); ++k) {
-    w.put(c.pairs[k].first);
-    w.put(c.pairs[k].second);
-    const auto &s = c.states[k];
-    w.vec3(s.tangential);
-    w.vec3(s.rolling);
-    w.put(s.twisting);
-    w.put(c.overlaps[k]);
-  }
-  w.array(c.x_at_build);
-  w.array(c.include_at_build);
-  w.put<std::uint64_t>(c.n_rebuilds);
-}
-
-ContactList::State get_contacts(Reader &r) {
-  ContactList::State c;
-  c.built = r.flag();
-  const std::size_t n = r.count(2 * sizeof(std::uint32_t) + 8 * sizeof(double));
-  c.pairs.resize(n);
-  c.states.resize(n);
-  c.overlaps.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    c.pairs[k].first = r.get<std::uint32_t>();
-    c.pairs[k].second = r.get<std::uint32_t>();
-    auto &s = c.states[k];
-    s.tangential = r.vec3();
-    s.rolling = r.vec3();
-    s.twisting = r.get<double>();
-    c.overlaps[k] = r.get<double>();
-  }
-  c.x_at_build = r.array<Vec3>();
-  c.include_at_build = r.array<std::uint8_t>();
-  c.n_rebuilds = r.get<std::uint64_t>();
-  return c;
-}
-
-void put_frame(Writer &w, const OrbitFrame &f) {
-  w.flag(f.has_primary);
-  w.put(f.GM);
-  w.put(f.primary_radius);
-  w.put(f.distance);
-  w.put(f.omega);
-}
-
-OrbitFrame get_frame(Reader &r) {
-  OrbitFrame f;
-  f.has_primary = r.flag();
-  f.GM = r.get<double>();
-  f.primary_radius = r.get<double>();
-  f.distance = r.get<double>();
-  f.omega = r.get<double>();
-  return f;
-}
-
-void put_profile(Writer &w, const StepProfile &p) {
-  for (double v :
-       {p.neighbours, p.contacts, p.gather, p.gravity_build, p.gravity_walk, p.integration})
-    w.put(v);
-  w.put(p.steps);
-  w.put(p.gravity_evaluations);
-  w.put(p.rebuilds);
-}
-
-StepProfile get_profile(Reader &r) {
-  StepProfile p;
-  for (double *v :
-       {&p.neighbours, &p.contacts, &p.gather, &p.gravity_build, &p.gravity_walk, &p.integration})
-    *v = r.get<double>();
-  p.steps = r.get<std::uint64_t>();
-  p.gravity_evaluations = r.get<std::uint64_t>();
-  p.rebuilds = r.get<std::uint64_t>();
-  return p;
-}
-
-void put_system(Writer &w, const DemSystem::State &s) {
-  put_particles(w, s.particles);
-  put_contacts(w, s.contacts);
-  put_frame(w, s.frame);
-  w.put(s.time_step);
-  w.put(s.skin);
-  w.array(s.gravity);
-  w.array(s.acc);
-  w.array(s.alpha);
-  w.put(s.time);
-  w.put(s.steps);
-  w.put(s.since_gravity);
-  w.put<std::uint64_t>(s.removed);
-  w.put(s.removed_mass);
-  put_profile(w, s.profile);
-}
-
-DemSystem::State get_system(Reader &r) {
-  DemSystem::State s;
-  s.particles = get_particles(r);
-  s.contacts = get_contacts(r);
-  s.frame = get_frame(r);
-  s.time_step = r.get<double>();
-  s.skin = r.get<double>();
-  s.gravity = r.array<Vec3>();
-  s.acc = r.array<Vec3>();
-  s.alpha = r.array<Vec3>();
-  s.time = r.get<double>();
-  s.steps = r.get<std::uint64_t>();
-  s.since_gravity = r.get<std::uint64_t>();
-  s.removed = static_cast<std::size_t>(r.get<std::uint64_t>());
-  s.removed_mass = r.get<double>();
-  s.profile = get_profile(r);
-  // What DemSystem::restore() needs, checked here so that the error names the file.
-  const std::size_t n = s.particles.size();
-  const auto &c = s.contacts;
+    load.malformed("the particle arrays differ in length");
+  const auto &ct = s.contacts;
   if (s.gravity.size() != n || s.acc.size() != n || s.alpha.size() != n ||
-      (c.built && (c.x_at_build.size() != n || c.include_at_build.size() != n)) ||
+      (ct.built && (ct.x_at_build.size() != n || ct.include_at_build.size() != n)) ||
+      ct.pairs.size() != ct.states.size() || ct.pairs.size() != ct.overlaps.size() ||
       !(s.time_step > 0) || !(s.skin > 0))
-    r.malformed();
-  for (const auto &pr : c.pairs)
+    load.malformed("the system state is inconsistent");
+  for (const auto &pr : ct.pairs)
     if (pr.first >= n || pr.second >= n || pr.first >= pr.second)
-      r.malformed();
-  return s;
-}
-
-void put_record(Writer &w, const OrbitRecord &o) {
-  w.put(o.orbit);
-  w.put(o.time);
-  w.put(o.distance);
-  w.put(o.period);
-  w.put(o.steps);
-  w.put(o.bound_mass);
-  w.put(o.lost_mass);
-  w.put(o.n_bound);
-  w.put(o.n_removed);
-  w.put(o.mean_contact_number);
-  w.vec3(o.moments);
-  w.put(o.max_moment_change);
-  w.flag(o.event);
-  w.put(o.quiet);
-  w.flag(o.shrink);
-  w.put(o.wall);
-}
-
-OrbitRecord get_record(Reader &r) {
-  OrbitRecord o;
-  o.orbit = r.get<unsigned>();
-  o.time = r.get<double>();
-  o.distance = r.get<double>();
-  o.period = r.get<double>();
-  o.steps = r.get<unsigned>();
-  o.bound_mass = r.get<double>();
-  o.lost_mass = r.get<double>();
-  o.n_bound = r.get<unsigned>();
-  o.n_removed = r.get<unsigned>();
-  o.mean_contact_number = r.get<double>();
-  o.moments = r.vec3();
-  o.max_moment_change = r.get<double>();
-  o.event = r.flag();
-  o.quiet = r.get<unsigned>();
-  o.shrink = r.flag();
-  o.wall = r.get<double>();
-  return o;
-}
-
-void put_protocol(Writer &w, const ProtocolState &s) {
-  w.flag(s.started);
-  w.put(s.orbit);
-  w.put(s.distance);
-  w.flag(s.shrink);
-  w.flag(s.holding);
-  w.put(s.quiet);
-  w.vec3(s.prev_moments);
-  w.put(s.prev_bound);
-  w.array(s.prev_member);
-  const auto &res = s.result;
-  w.put<std::uint64_t>(res.records.size());
-  for (const auto &o : res.records)
-    put_record(w, o);
-  w.put(res.initial_mass);
-  w.put(res.initial_particles);
-  w.put(res.initial_contact_number);
-  w.put(res.d_first_loss);
-  w.put(res.t_first_loss);
-  w.put(res.d_half_mass);
-  w.put(res.t_half_mass);
-  w.array(res.first_loss_angles);
-  w.array(res.first_loss_positions);
-  w.put(res.first_loss_region_angle[0]);
-  w.put(res.first_loss_region_angle[1]);
-  w.text(res.stop_reason);
-  w.put(res.wall);
-}
-
-ProtocolState get_protocol(Reader &r) {
-  ProtocolState s;
-  s.started = r.flag();
-  s.orbit = r.get<unsigned>();
-  s.distance = r.get<double>();
-  s.shrink = r.flag();
-  s.holding = r.flag();
-  s.quiet = r.get<unsigned>();
-  s.prev_moments = r.vec3();
-  s.prev_bound = r.get<unsigned>();
-  s.prev_member = r.array<std::uint8_t>();
-  auto &res = s.result;
-  res.records.resize(r.count(sizeof(double)));
-  for (auto &o : res.records)
-    o = get_record(r);
-  res.initial_mass = r.get<double>();
-  res.initial_particles = r.get<unsigned>();
-  res.initial_contact_number = r.get<double>();
-  res.d_first_loss = r.get<double>();
-  res.t_first_loss = r.get<double>();
-  res.d_half_mass = r.get<double>();
-  res.t_half_mass = r.get<double>();
-  res.first_loss_angles = r.array<double>();
-  res.first_loss_positions = r.array<Vec3>();
-  res.first_loss_region_angle[0] = r.get<double>();
-  res.first_loss_region_angle[1] = r.get<double>();
-  res.stop_reason = r.text();
-  res.wall = r.get<double>();
-  if (res.records.size() != s.orbit)
-    r.malformed();
-  return s;
-}
-
-void put_pile(Writer &w, const RubblePile &p) {
-  w.put(p.minimum_radius);
-  w.put(p.particle_density);
-  w.put(p.packing_fraction);
-  w.put(p.mean_contact_number);
-  w.put(p.settling_particles);
-  w.put(p.sphere_packing_fraction);
-  w.put(p.sphere_contact_number);
-  w.put(p.build_seconds);
-  const auto &c = p.scales;
-  for (double v :
-       {c.central_pressure, c.reference_force, c.normal_stiffness, c.contact_duration, c.time_step})
-    w.put(v);
-}
-
-RubblePile get_pile(Reader &r) {
-  RubblePile p;
-  p.minimum_radius = r.get<double>();
-  p.particle_density = r.get<double>();
-  p.packing_fraction = r.get<double>();
-  p.mean_contact_number = r.get<double>();
-  p.settling_particles = r.get<unsigned>();
-  p.sphere_packing_fraction = r.get<double>();
-  p.sphere_contact_number = r.get<double>();
-  p.build_seconds = r.get<double>();
-  auto &c = p.scales;
-  for (double *v : {&c.central_pressure, &c.reference_force, &c.normal_stiffness,
-                    &c.contact_duration, &c.time_step})
-    *v = r.get<double>();
-  return p;
+      load.malformed("a contact names a particle that does not exist");
+  if (c.protocol.result.records.size() != c.protocol.orbit ||
+      (c.protocol.started && c.protocol.prev_member.size() != n))
+    load.malformed("the protocol state is inconsistent");
 }
 
 std::vector<std::string> fields(const std::string &key) {
@@ -396,54 +273,20 @@ std::vector<std::string> fields(const std::string &key) {
 } // namespace
 
 void write_checkpoint(const std::filesystem::path &file, const Checkpoint &c) {
-  Writer w;
-  for (const char *p = magic; *p; ++p)
-    w.put(*p);
-  w.text(c.key);
-  put_pile(w, c.pile);
-  put_system(w, c.system);
-  put_protocol(w, c.protocol);
-  w.put<std::uint64_t>(c.segments.size());
-  for (const auto &s : c.segments) {
-    w.put(s.wall);
-    w.put(s.orbits);
-  }
-  w.text(end_marker);
-  // Next to the target, then renamed: a kill while writing leaves the previous checkpoint.
-  const auto tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
-    out.flush();
-    if (!out)
-      throw InputError("DEM: cannot write the checkpoint " + tmp);
-  }
-  std::filesystem::rename(tmp, file);
+  ArchiveWriter w({kind, kind_version, c.run_id, c.input_key});
+  Save save(w);
+  visit_checkpoint(save, c);
+  w.write(file);
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path &file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError("DEM: cannot read the checkpoint " + file.string());
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t m = sizeof(magic) - 1;
-  if (bytes.compare(0, m, magic) != 0)
-    throw InputError("DEM: " + file.string() + " is not a DEM checkpoint (or of another version)");
-  Reader r(bytes.substr(m), file.string());
+  const auto r = ArchiveReader::read(file, kind, kind_version);
   Checkpoint c;
-  c.key = r.text();
-  c.pile = get_pile(r);
-  c.system = get_system(r);
-  c.protocol = get_protocol(r);
-  c.segments.resize(r.count(sizeof(double) + sizeof(unsigned)));
-  for (auto &s : c.segments) {
-    s.wall = r.get<double>();
-    s.orbits = r.get<unsigned>();
-  }
-  if (r.text() != end_marker || !r.at_end())
-    r.malformed();
-  if (c.protocol.started && c.protocol.prev_member.size() != c.system.particles.size())
-    r.malformed();
+  c.run_id = r.header().run_id;
+  c.input_key = r.header().input_key;
+  Load load(r);
+  visit_checkpoint(load, c);
+  check_consistent(c, load);
   return c;
 }
 

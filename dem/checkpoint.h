@@ -7,11 +7,13 @@
 // the wall time of each earlier invocation. The full Phobos protocol takes longer than one
 // working session on two cores, and a killed run used to lose everything.
 //
-// Binary, native byte order (read back by the machine that wrote it): every double read is the
-// double written. Written to a temporary file and renamed, so a kill while writing leaves the
-// previous checkpoint. Keyed, like the pile file (dem/pile_io.h), by every input that changes
-// the results; the safety stops (orbit and wall-clock limits), the checkpoint interval and the
-// thread count are not in the key: they may differ between segments of one run.
+// In the format of base/binary_archive.h (native byte order: every double read is the double
+// written; checksummed; written to a temporary file and renamed, so a kill while writing leaves
+// the previous checkpoint). Keyed twice: by the case's parameters (the input key, checked by
+// `roche dem --resume` with the name of the first parameter that differs) and, like the pile
+// file (dem/pile_io.h), by every derived input that changes the results (the physics key). The
+// safety stops (orbit and wall-clock limits), the checkpoint interval and the thread count are
+// in neither: they may differ between segments of one run.
 #include "dem/integrator.h"
 #include "dem/orbit_protocol.h"
 #include "dem/protocol_state.h"
@@ -30,8 +32,10 @@ struct RunSegment {
 };
 
 struct Checkpoint {
-  std::string key; ///< checkpoint_key() of the inputs
-  RubblePile pile; ///< as built; its particles are not stored (the system's are)
+  std::string run_id;    ///< of the run that wrote it (kept by every --resume)
+  std::string input_key; ///< the case's parameters (app/resume_key.h)
+  std::string key;       ///< checkpoint_key() of the inputs (the physics key)
+  RubblePile pile;       ///< as built; its particles are not stored (the system's are)
   DemSystem::State system;
   ProtocolState protocol;
   std::vector<RunSegment> segments; ///< every invocation so far, the writing one last

@@ -1,10 +1,18 @@
 #pragma once
 // What the orbit stepper needs from an equilibrium solve at one orbital distance. The FE problem
 // (solver/free_body_problem.h) implements it; tests implement it with small closed-form models.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
 namespace roche::solver {
+
+/// What every file of one checkpoint set carries (solver/free_body_checkpoint.cc).
+struct CheckpointStamp {
+  std::string run_id;         ///< shared by the files of one run
+  std::string input_key;      ///< the inputs the run was made from (base/input_key.h)
+  std::uint64_t sequence = 0; ///< the moment in the run (attempt index) the set was written at
+};
 
 /// Outcome and diagnostics of one attempted equilibrium solve (not yet committed).
 struct StepResult {
@@ -41,9 +49,12 @@ public:
   virtual void rollback() = 0;
   /// Write fields of the last converged state (HDF5/XDMF) under `stem` (no extension).
   virtual void write_fields(const std::filesystem::path &stem, const std::string &label) const = 0;
-  /// Save / restore the committed state, for --resume.
-  virtual void save_checkpoint(const std::filesystem::path &file) const = 0;
-  virtual void load_checkpoint(const std::filesystem::path &file) = 0;
+  /// Save / restore the committed state, for --resume. Loading refuses (InputError, one line
+  /// naming the file) a damaged file or one of another run id or sequence than `expected`.
+  virtual void save_checkpoint(const std::filesystem::path &file,
+                               const CheckpointStamp &stamp) const = 0;
+  virtual void load_checkpoint(const std::filesystem::path &file,
+                               const CheckpointStamp &expected) = 0;
   /// One line: degree, DOFs, linear solver, material.
   virtual std::string describe() const = 0;
 };

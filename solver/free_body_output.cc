@@ -10,11 +10,8 @@
 
 #include "base/errors.h"
 
-#include <array>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace roche::solver {
 
@@ -116,132 +113,6 @@ void FreeBodyProblem::write_fields(const std::filesystem::path &stem,
   (void)label; // the stem already names the state (e.g. fields-onset)
   write_fields(stem.parent_path().empty() ? std::filesystem::path(".") : stem.parent_path(),
                stem.filename().string(), impl_->parameters.output_format);
-}
-
-namespace {
-
-constexpr char checkpoint_magic[8] = {'R', 'O', 'C', 'H', 'E', 'C', 'K', '2'};
-
-std::filesystem::path rank_file(const std::filesystem::path &file, unsigned rank, unsigned size) {
-  return size == 1 ? file : std::filesystem::path(file.string() + "." + std::to_string(rank));
-}
-
-template <typename T>
-void put(std::ostream &out, const T &value) {
-  out.write(reinterpret_cast<const char *>(&value), sizeof(T));
-}
-
-template <typename T>
-void get(std::istream &in, T &value) {
-  in.read(reinterpret_cast<char *>(&value), sizeof(T));
-}
-
-void put_tensor(std::ostream &out, const dealii::SymmetricTensor<2, 3> &t) {
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = i; j < 3; ++j)
-      put(out, t[i][j]);
-}
-
-void get_tensor(std::istream &in, dealii::SymmetricTensor<2, 3> &t) {
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = i; j < 3; ++j)
-      get(in, t[i][j]);
-}
-
-} // namespace
-
-void FreeBodyProblem::save_checkpoint(const std::filesystem::path &file) const {
-  const Impl &m = *impl_;
-  const unsigned rank = dealii::Utilities::MPI::this_mpi_process(m.comm);
-  const unsigned size = dealii::Utilities::MPI::n_mpi_processes(m.comm);
-  const auto target = rank_file(file, rank, size);
-  const auto temporary = std::filesystem::path(target.string() + ".tmp");
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out)
-      throw ComputationError("cannot write checkpoint " + temporary.string());
-    out.write(checkpoint_magic, sizeof(checkpoint_magic));
-    put(out, size);
-    put(out, rank);
-    put(out, static_cast<std::uint64_t>(m.dof_handler->n_dofs()));
-    put(out, static_cast<std::uint64_t>(m.owned_dofs.n_elements()));
-    put(out, static_cast<std::uint64_t>(m.points.size()));
-    put(out, m.n_commits);
-    // The two last committed solutions and loads: the secant predictor of the next step.
-    for (const auto *v :
-         {&m.committed_solution, &m.previous_solution, &m.committed_load, &m.previous_load}) {
-      const PetscScalar *a;
-      VecGetArrayRead(*v, &a);
-      out.write(reinterpret_cast<const char *>(a),
-                static_cast<std::streamsize>(sizeof(double) * m.owned_dofs.n_elements()));
-      VecRestoreArrayRead(*v, &a);
-    }
-    for (const auto &pt : m.points) {
-      put_tensor(out, pt.committed.plastic_strain);
-      put(out, pt.committed.accumulated_plastic_strain);
-      put_tensor(out, pt.committed_strain);
-      put_tensor(out, pt.committed_stress);
-      put(out, pt.committed_utilisation);
-      put(out, static_cast<int>(pt.committed_region));
-    }
-    if (!out)
-      throw ComputationError("writing checkpoint " + temporary.string() + " failed");
-  }
-  std::filesystem::rename(temporary, target);
-  MPI_Barrier(m.comm);
-}
-
-void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file) {
-  Impl &m = *impl_;
-  const unsigned rank = dealii::Utilities::MPI::this_mpi_process(m.comm);
-  const unsigned size = dealii::Utilities::MPI::n_mpi_processes(m.comm);
-  const auto source = rank_file(file, rank, size);
-  std::ifstream in(source, std::ios::binary);
-  if (!in)
-    throw InputError("cannot read checkpoint " + source.string());
-  char magic[sizeof(checkpoint_magic)];
-  in.read(magic, sizeof(magic));
-  unsigned file_size = 0, file_rank = 0;
-  std::uint64_t n_dofs = 0, n_owned = 0, n_points = 0;
-  get(in, file_size);
-  get(in, file_rank);
-  get(in, n_dofs);
-  get(in, n_owned);
-  get(in, n_points);
-  if (!in || std::memcmp(magic, checkpoint_magic, sizeof(magic)) != 0)
-    throw InputError("checkpoint " + source.string() + " is not a Roche solver checkpoint");
-  if (file_size != size || file_rank != rank || n_dofs != m.dof_handler->n_dofs() ||
-      n_owned != m.owned_dofs.n_elements() || n_points != m.points.size())
-    throw InputError("checkpoint " + source.string() +
-                     " belongs to another mesh, element degree or process count");
-  unsigned n_commits = 0;
-  get(in, n_commits);
-  std::vector<std::vector<double>> vectors(4, std::vector<double>(n_owned));
-  for (auto &values : vectors)
-    in.read(reinterpret_cast<char *>(values.data()),
-            static_cast<std::streamsize>(sizeof(double) * n_owned));
-  for (auto &pt : m.points) {
-    get_tensor(in, pt.committed.plastic_strain);
-    get(in, pt.committed.accumulated_plastic_strain);
-    get_tensor(in, pt.committed_strain);
-    get_tensor(in, pt.committed_stress);
-    get(in, pt.committed_utilisation);
-    int region = 0;
-    get(in, region);
-    pt.committed_region = static_cast<materials::ReturnRegion>(region);
-  }
-  if (!in)
-    throw InputError("checkpoint " + source.string() + " is truncated");
-  const std::array<dealii::PETScWrappers::MPI::Vector *, 4> targets = {
-      &m.committed_solution, &m.previous_solution, &m.committed_load, &m.previous_load};
-  for (unsigned v = 0; v < 4; ++v) {
-    PetscScalar *a;
-    VecGetArray(*targets[v], &a);
-    std::copy(vectors[v].begin(), vectors[v].end(), a);
-    VecRestoreArray(*targets[v], &a);
-  }
-  m.n_commits = n_commits;
-  rollback(); // trial := committed
 }
 
 } // namespace roche::solver

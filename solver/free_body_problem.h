@@ -145,10 +145,11 @@ public:
   /// Discard the trial state: displacement and history back to the last commit.
   void rollback() override;
   /// Committed displacement and plastic history, one file per process (`file` on one process,
-  /// `file`.<rank> with more); loading needs the same mesh, degree and process count (checked:
-  /// InputError otherwise).
-  void save_checkpoint(const std::filesystem::path &file) const override;
-  void load_checkpoint(const std::filesystem::path &file) override;
+  /// `file`.<rank> with more), in the format of base/binary_archive.h; loading needs the same
+  /// mesh, degree, process count and run id (checked: InputError otherwise). Collective.
+  void save_checkpoint(const std::filesystem::path &file,
+                       const CheckpointStamp &stamp) const override;
+  void load_checkpoint(const std::filesystem::path &file, const CheckpointStamp &expected) override;
 
   /// Write the trial fields (displacement, stress, I1, sqrt(J2), utilisation, plastic strain,
   /// accumulated plastic strain, yield flag, body force) to directory/basename.{h5,xdmf}

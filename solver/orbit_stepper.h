@@ -49,8 +49,10 @@ struct StepperState {
   std::optional<double> diverged_distance;
   std::string collapse_criterion;
 
+  /// The state as bytes of base/binary_archive.h (solver/stepper_checkpoint.cc); deserialise
+  /// throws InputError for anything else.
   std::string serialise() const;
-  static StepperState deserialise(const std::string &text);
+  static StepperState deserialise(const std::string &bytes);
 };
 
 class OrbitStepper {

@@ -8,6 +8,8 @@
 #include "app/command.h"
 #include "app/json.h"
 #include "app/plotting.h"
+#include "app/resume_key.h"
+#include "base/binary_archive.h"
 #include "base/constants.h"
 #include "base/errors.h"
 #include "dem/checkpoint.h"
@@ -97,7 +99,8 @@ public:
     return {{"no-plots", "", "write the data files only, draw no pictures"},
             {"resume", "",
              "continue a killed or time-limited run from dem-checkpoint.bin in "
-             "the output folder"}};
+             "the output folder"},
+            resume_force_option()};
   }
 
   int run(const CommandContext &context) const override {
@@ -150,11 +153,14 @@ public:
     const std::string run_key = dem::checkpoint_key(key, ps, is);
 
     // A resumed run takes everything from the checkpoint (the pile is neither built nor read).
+    const std::string input_key = dem_input_key(prm);
     dem::Checkpoint checkpoint;
     if (resume) {
       checkpoint = dem::read_checkpoint(checkpoint_file);
+      const bool force = context.has_option("force");
+      check_resume_key(input_key, checkpoint.input_key, checkpoint_file, force);
       const std::string mismatch = dem::key_mismatch(checkpoint.key, run_key);
-      if (!mismatch.empty())
+      if (!mismatch.empty() && !force)
         throw InputError("--resume: " + checkpoint_file.string() +
                          " was written with other inputs (" + mismatch +
                          "); resume with the same case and parameters, or start afresh without "
@@ -349,8 +355,11 @@ public:
         summary["d_first_loss_RM"] = s.frame().distance / R1;
       write_summary();
     };
+    const std::string run_id = resume ? checkpoint.run_id : new_run_id();
     protocol.on_checkpoint = [&] {
       dem::Checkpoint c;
+      c.run_id = run_id;
+      c.input_key = input_key;
       c.key = run_key;
       c.pile = pile;
       c.pile.particles = dem::Particles{}; // the system holds them

@@ -9,9 +9,12 @@
 #include "app/finite_element_model.h"
 #include "app/output_parameters.h"
 #include "app/plotting.h"
+#include "app/resume_key.h"
+#include "app/run_checkpoint.h"
 #include "app/run_outputs.h"
 #include "loads/load_parameters.h"
 #include "loads/surface_analysis.h"
+#include "mesh/mesh_cache.h"
 #include "solver/free_body_problem.h"
 #include "solver/orbit_stepper.h"
 
@@ -25,13 +28,6 @@
 namespace roche::app {
 
 namespace {
-
-std::string read_text(const std::filesystem::path &file) {
-  std::ifstream in(file);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 Json optional_RM(const std::optional<double> &d, double R) {
   return d ? Json(*d / R) : Json();
@@ -58,7 +54,8 @@ public:
            "A killed run continues with --resume.";
   }
   std::vector<OptionSpec> options() const override {
-    return {{"resume", "", "continue a killed run from its last checkpoint in the output folder"}};
+    return {{"resume", "", "continue a killed run from its last checkpoint in the output folder"},
+            resume_force_option()};
   }
   void declare_parameters(dealii::ParameterHandler &prm) const override {
     declare_case_parameters(prm);
@@ -97,11 +94,21 @@ int RunCommand::run(const CommandContext &context) const {
       apply_accuracy_target(accuracy, system.shape, mesh_parameters, solver_parameters, orbit);
   const double R = system.primary.radius;
   const bool resume = context.has_option("resume");
-  const auto state_file = dir / "checkpoint-stepper.txt";
-  const auto path_file = dir / "checkpoint-load-path.txt";
-  if (resume && !(std::filesystem::exists(state_file) && std::filesystem::exists(path_file)))
-    throw InputError("--resume: no checkpoint in " + dir.string() +
-                     " (checkpoint-stepper.txt and checkpoint-load-path.txt)");
+  // The checkpoint set is checked against these inputs before anything is written.
+  RunCheckpoint checkpoint(dir,
+                           run_input_key(prm, mesh::mesh_cache_key(system.shape, mesh_parameters),
+                                         solver_parameters.element_degree,
+                                         mesh_parameters.element_size,
+                                         dealii::Utilities::MPI::n_mpi_processes(comm)),
+                           comm);
+  if (resume && !std::filesystem::exists(checkpoint.stepper_file()))
+    throw InputError("--resume: no checkpoint in " + dir.string() + " (" +
+                     checkpoint.stepper_file().filename().string() + ")");
+  solver::StepperState state;
+  if (resume)
+    state = checkpoint.open(context.has_option("force"));
+  else
+    checkpoint.start();
 
   say("roche run: case '" + context.case_name + "' -> " + dir.string() + "\n");
   if (resolution)
@@ -143,11 +150,11 @@ int RunCommand::run(const CommandContext &context) const {
       " DOFs on " + std::to_string(info.n_processes) + " process(es)\n");
 
   // 4. The orbit stepper, writing as it goes.
-  solver::StepperState state;
   if (resume) {
-    state = solver::StepperState::deserialise(read_text(state_file));
     say("  resuming from the checkpoint at d = " + std::to_string(state.distance / R) + " R1");
-    fe.load_checkpoint(path_file);
+    checkpoint.restore(fe);
+    if (root)
+      checkpoint.trim_steps_log(dir / "steps.csv", state.next_index);
   }
   StepsLog log(dir / "steps.csv", resume, root);
   const auto fields_dir = dir / "fields";
@@ -170,9 +177,7 @@ int RunCommand::run(const CommandContext &context) const {
           write_quadrature_points(fe, dir / "failure-map-onset.csv");
           onset_written = true;
         }
-        fe.save_checkpoint(path_file);
-        if (root)
-          write_file_atomically(state_file, s.serialise());
+        checkpoint.save(fe, s);
       },
       state);
   if (!ramp_written && state.ramp_done)
@@ -181,8 +186,7 @@ int RunCommand::run(const CommandContext &context) const {
   fe.rollback();
   fe.write_fields(fields_dir / "last-converged", "last converged");
   write_quadrature_points(fe, dir / "failure-map-collapse.csv");
-  if (root)
-    write_file_atomically(state_file, state.serialise());
+  checkpoint.save(fe, state);
 
   // 5. Summary.
   const double wall =

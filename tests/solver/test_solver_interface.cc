@@ -80,9 +80,20 @@ TEST(SolverInterface, CheckpointRoundTrips) {
   auto problem = coarse_shell();
   ASSERT_TRUE(problem->solve(0, 0.8).converged);
   problem->commit();
-  problem->save_checkpoint(file);
+  const CheckpointStamp stamp{"run-1", "key", 7};
+  problem->save_checkpoint(file, stamp);
   auto restored = coarse_shell();
-  restored->load_checkpoint(file);
+  // Another run's or another moment's file is refused with one line naming it.
+  for (const CheckpointStamp &other :
+       {CheckpointStamp{"run-2", "key", 7}, CheckpointStamp{"run-1", "key", 8}}) {
+    try {
+      restored->load_checkpoint(file, other);
+      ADD_FAILURE() << "a foreign checkpoint was accepted";
+    } catch (const roche::InputError &e) {
+      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    }
+  }
+  restored->load_checkpoint(file, stamp);
   EXPECT_DOUBLE_EQ(sum_of_accumulated_plastic_strain(*restored),
                    sum_of_accumulated_plastic_strain(*problem));
   const SolveResult r1 = problem->solve(0, 0.85), r2 = restored->solve(0, 0.85);

@@ -46,10 +46,10 @@ public:
   void commit() override { committed_lambda = trial_lambda; }
   void rollback() override { trial_lambda = committed_lambda; }
   void write_fields(const std::filesystem::path &, const std::string &) const override {}
-  void save_checkpoint(const std::filesystem::path &file) const override {
+  void save_checkpoint(const std::filesystem::path &file, const CheckpointStamp &) const override {
     std::ofstream(file) << std::setprecision(17) << committed_lambda;
   }
-  void load_checkpoint(const std::filesystem::path &file) override {
+  void load_checkpoint(const std::filesystem::path &file, const CheckpointStamp &) override {
     std::ifstream(file) >> committed_lambda;
     trial_lambda = committed_lambda;
   }
@@ -156,7 +156,7 @@ TEST(OrbitStepper, ResumeFromCheckpointGivesTheSameResult) {
     OrbitStepper(first, parameters(), R).run([&](const StepRecord &r, const StepperState &s) {
       if (!r.accepted)
         return;
-      first.save_checkpoint(file);
+      first.save_checkpoint(file, {});
       saved_state = s.serialise();
       if (++accepted == 8)
         throw Interrupt{};
@@ -165,7 +165,7 @@ TEST(OrbitStepper, ResumeFromCheckpointGivesTheSameResult) {
   } catch (const Interrupt &) {
   }
   ModelProblem second(2.2, 1.9);
-  second.load_checkpoint(file);
+  second.load_checkpoint(file, {});
   const auto resumed = OrbitStepper(second, parameters(), R)
                            .run([](const StepRecord &, const StepperState &) {},
                                 StepperState::deserialise(saved_state));
