@@ -4,7 +4,8 @@ A run stopped at its orbit limit and resumed, a run killed after a checkpoint an
 a run in segments stopped by its wall-clock limit and resumed until complete write the same
 dem-steps.csv (wall times aside) and the same distances as an uninterrupted run; the summary of
 a resumed run says so and sums the wall time of its segments; resuming with another parameter
-fails with one line naming it.
+fails with one line naming it (exit 2) unless --force; a truncated or damaged checkpoint is
+refused with one line naming it.
 
 usage: check_dem_resume.py ROCHE WORKDIR
 """
@@ -95,10 +96,35 @@ def main():
                       "--set", "DEM/Gravity refresh interval (steps)=100"] + base + [CASE],
               check=False)
     lines = [line for line in bad.stderr.splitlines() if line.strip()]
-    expect(bad.returncode != 0 and len(lines) == 1 and
-           "gravity_refresh=200 in the checkpoint, gravity_refresh=100 here" in lines[0],
+    expect(bad.returncode == 2 and len(lines) == 1 and
+           "--resume: DEM/Gravity refresh interval (steps) is 100 here but 200 in the checkpoint"
+           in lines[0] and "dem-checkpoint.bin" in lines[0] and "--resume --force" in lines[0],
            "resuming with another gravity refresh fails with one line naming it: "
            f"{lines}")
+    # --force overrides (on a copy: b is resumed properly below); a truncated or damaged
+    # checkpoint is refused with one line naming it.
+    forced = os.path.join(work, "b-forced")
+    shutil.copytree(b, forced)
+    result = run(roche, ["dem", "--resume", "--force", "--output", forced,
+                         "--set", "DEM/Gravity refresh interval (steps)=100"] + base + [CASE])
+    expect("note: --resume --force: DEM/Gravity refresh interval (steps)" in result.stdout,
+           "--force proceeds, with a note")
+    for size, what in ((100, "truncated"), (None, "damaged")):
+        broken = os.path.join(work, "b-" + what)
+        shutil.copytree(b, broken)
+        path = os.path.join(broken, "dem-checkpoint.bin")
+        if size:
+            os.truncate(path, size)
+        else:
+            with open(path, "r+b") as f:
+                f.seek(os.path.getsize(path) // 2)
+                byte = f.read(1)
+                f.seek(-1, 1)
+                f.write(bytes([byte[0] ^ 0x20]))
+        bad = run(roche, ["dem", "--resume", "--output", broken] + base + [CASE], check=False)
+        lines = [line for line in bad.stderr.splitlines() if line.strip()]
+        expect(bad.returncode == 2 and len(lines) == 1 and path in lines[0] and what in lines[0],
+               f"a {what} checkpoint is refused with one line naming it: {lines}")
     run(roche, ["dem", "--resume", "--output", b] + base + [CASE])
     same, where = same_steps(a, b)
     expect(same, f"stopped + resumed: same dem-steps.csv as uninterrupted {where}")

@@ -115,7 +115,7 @@ def determinism_and_resume(roche, work):
            f"difference: {where}; run a: {mesh_and_dofs(a)}, run b: {mesh_and_dofs(b)}")
     process = subprocess.Popen([roche, "run", "--output", c] + args,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    checkpoint = os.path.join(c, "checkpoint-stepper.txt")
+    checkpoint = os.path.join(c, "checkpoint-stepper.bin")
     deadline = time.time() + 600
     # Kill it once it has committed at least ten inward steps.
     while time.time() < deadline and process.poll() is None:
@@ -163,12 +163,84 @@ end
     expect(rows[0]["d_strip_RM"] != "" and rows[2]["d_strip_RM"] != "", "others have results")
 
 
+def resume_integrity(roche, work):
+    # Every file of a checkpoint set carries the key of the run's inputs, a checksum and the
+    # run's id (docs/run.md, "Checkpoints and --resume"). --resume with a changed case stops
+    # with exit 2 and one line naming the first parameter that differs, --force overrides it; a
+    # truncated or damaged file, or files of two runs, are refused with one line naming the
+    # file; an unchanged resume of a complete run gives the same steps.csv and results.
+    settings = COARSE + ["--set", "Orbit/End distance (primary radii)=2.4"]
+    args = settings + [ELLIPSOID]
+    a, b = os.path.join(work, "a"), os.path.join(work, "b")
+    run(roche, ["run", "--output", a] + args)
+    shutil.copytree(os.path.join(a, "mesh-cache"), os.path.join(b, "mesh-cache"))
+    run(roche, ["run", "--output", b] + args)
+    stepper, load_path = "checkpoint-stepper.bin", "checkpoint-load-path.bin"
+    for f in (stepper, load_path):
+        expect(os.path.exists(os.path.join(a, f)), f"{f} written")
+    copies = [0]
+
+    def resume(extra, edit=None):
+        copies[0] += 1
+        folder = os.path.join(work, f"resume-{copies[0]}")
+        shutil.copytree(a, folder)
+        if edit:
+            edit(folder)
+        result = run(roche, ["run", "--resume", "--output", folder] + settings + extra + [ELLIPSOID],
+                     check=False)
+        lines = [line for line in result.stderr.splitlines() if line.strip()]
+        return folder, result, lines
+
+    def refused(result, lines, *parts):
+        return result.returncode == 2 and len(lines) == 1 and all(p in lines[0] for p in parts)
+
+    _, r, lines = resume(["--set", "Material/Cohesion (kPa)=40"])
+    expect(refused(r, lines, "--resume: Material/Cohesion (kPa) is 40 here but 0 in the "
+                             "checkpoint", stepper, "--resume --force"),
+           f"changed cohesion refused with one line naming it: {lines}")
+    _, r, lines = resume(["--set", "Mesh/Element size (km)=5"])
+    expect(refused(r, lines, "Mesh/Element size (km) is 5 here but 4 in the checkpoint"),
+           f"changed mesh refused with one line naming it: {lines}")
+    folder, r, lines = resume(["--force", "--set", "Material/Cohesion (kPa)=40"])
+    expect(r.returncode == 0 and "note: --resume --force: Material/Cohesion (kPa)" in r.stdout,
+           "--force proceeds, with a note")
+    folder, r, lines = resume([])
+    expect(r.returncode == 0, "unchanged resume of the complete run proceeds")
+    same, where = same_steps(os.path.join(a, "steps.csv"), os.path.join(folder, "steps.csv"))
+    expect(same, f"and gives the same steps.csv {where}")
+    for k in ("d_onset_RM", "d_collapse_RM", "n_attempts", "plastic_volume_fraction_after_ramp"):
+        expect(summary(a)[k] == summary(folder)[k], f"and the same {k}")
+
+    def truncate(name, size):
+        return lambda folder: os.truncate(os.path.join(folder, name), size)
+
+    def flip(name):
+        def edit(folder):
+            with open(os.path.join(folder, name), "r+b") as f:
+                f.seek(os.path.getsize(os.path.join(folder, name)) // 2)
+                byte = f.read(1)
+                f.seek(-1, 1)
+                f.write(bytes([byte[0] ^ 0x20]))
+        return edit
+
+    for name, edit, what in ((stepper, truncate(stepper, 100), "truncated"),
+                             (load_path, truncate(load_path, 1000), "truncated"),
+                             (load_path, flip(load_path), "damaged")):
+        _, r, lines = resume([], edit)
+        expect(refused(r, lines, name, what), f"{what} {name} refused naming it: {lines}")
+
+    _, r, lines = resume([], lambda folder: shutil.copy(os.path.join(b, load_path),
+                                                        os.path.join(folder, load_path)))
+    expect(refused(r, lines, load_path, "belongs to another run"),
+           f"the load-path file of another run refused: {lines}")
+
+
 def main():
     roche, check, work = sys.argv[1:4]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     {"cohesionless_ellipsoid": cohesionless_ellipsoid, "cohesion_ordering": cohesion_ordering,
-     "determinism_and_resume": determinism_and_resume,
+     "determinism_and_resume": determinism_and_resume, "resume_integrity": resume_integrity,
      "sweep_with_impossible_case": sweep_with_impossible_case}[check](roche, work)
 
 
