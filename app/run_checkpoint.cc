@@ -38,8 +38,9 @@ RunCheckpoint::RunCheckpoint(const std::filesystem::path &directory, std::string
 solver::StepperState RunCheckpoint::open(bool force) {
   // Every process reads the stepper file (small) and so reaches the same verdict.
   const auto checkpoint = solver::read_stepper_checkpoint(stepper_file_);
-  check_resume_key(input_key_, checkpoint.stamp.input_key, stepper_file_,
-                   force && dealii::Utilities::MPI::this_mpi_process(comm_) == 0);
+  // With --force only rank 0 prints the note; without, every process stops.
+  if (!force || dealii::Utilities::MPI::this_mpi_process(comm_) == 0)
+    check_resume_key(input_key_, checkpoint.stamp.input_key, stepper_file_, force);
   run_id_ = checkpoint.stamp.run_id;
   sequence_ = checkpoint.stamp.sequence;
   if (sequence_ != checkpoint.state.next_index)

@@ -1,6 +1,7 @@
 #include "base/input_key.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -74,7 +75,12 @@ std::string canonical_value(const std::string &value) {
   const double x = std::strtod(begin, &end);
   if (end != begin + t.size() || errno == ERANGE)
     return t;
-  char buffer[32];
+  char buffer[40];
+  // Whole numbers as such ("40", not "4e+01"); others in the fewest digits that read back.
+  if (x == std::floor(x) && std::fabs(x) < 1e15) {
+    std::snprintf(buffer, sizeof(buffer), "%.0f", x == 0 ? 0.0 : x);
+    return buffer;
+  }
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buffer, sizeof(buffer), "%.*g", precision, x);
     if (std::strtod(buffer, nullptr) == x)
