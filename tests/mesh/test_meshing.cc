@@ -196,6 +196,20 @@ TEST(Meshing, WritesMsh41AndCaches) {
   // Another size is another entry.
   p.element_size = 3.5e3;
   EXPECT_FALSE(build_or_load_mesh(shape, p, dir).report.from_cache);
+  // An entry under the right name made from other inputs (stale), or truncated, is rebuilt,
+  // not used: the file carries the text of its inputs and a checksum.
+  MeshParameters q = p;
+  q.element_size = 4e3;
+  const auto entry = [&](const MeshParameters &m) {
+    return dir / ("mesh-" + mesh_cache_key(shape, m) + ".bin");
+  };
+  std::filesystem::copy_file(entry(p), entry(q), std::filesystem::copy_options::overwrite_existing);
+  const TetMesh stale = build_or_load_mesh(shape, q, dir);
+  EXPECT_FALSE(stale.report.from_cache);
+  EXPECT_DOUBLE_EQ(stale.report.element_size, 4e3);
+  EXPECT_TRUE(build_or_load_mesh(shape, q, dir).report.from_cache); // rewritten
+  std::filesystem::resize_file(entry(q), std::filesystem::file_size(entry(q)) / 2);
+  EXPECT_FALSE(build_or_load_mesh(shape, q, dir).report.from_cache);
 
   const auto file = dir / "mesh.msh";
   write_msh(first, file);
