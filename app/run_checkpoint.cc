@@ -4,6 +4,7 @@
 #include "base/binary_archive.h"
 #include "base/errors.h"
 #include "base/input_key.h"
+#include "solver/free_body_checkpoint.h"
 #include "solver/stepper_checkpoint.h"
 
 #include <deal.II/base/mpi.h>
@@ -46,6 +47,7 @@ solver::StepperState RunCheckpoint::open(bool force) {
   if (sequence_ != checkpoint.state.next_index)
     throw InputError(stepper_file_.string() + " is malformed: its attempt index differs from "
                                               "the one it was written at");
+  solver::check_free_body_checkpoint(load_path_file_, {run_id_, input_key_, sequence_}, comm_);
   return checkpoint.state;
 }
 

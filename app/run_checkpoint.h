@@ -20,7 +20,8 @@ public:
   RunCheckpoint(const std::filesystem::path &directory, std::string input_key, MPI_Comm comm);
 
   /// --resume, before anything is written: reads the stepper file, checks its inputs against
-  /// this invocation's (InputError unless `force`) and adopts its run id. Collective.
+  /// this invocation's (InputError unless `force`), adopts its run id and checks that the
+  /// load-path files are intact and of the same run and moment. Collective.
   solver::StepperState open(bool force);
   /// A fresh run: a new run id, the same on every process. Collective.
   void start();

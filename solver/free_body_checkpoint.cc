@@ -1,6 +1,8 @@
 // The committed state of FreeBodyProblem on disk, for --resume: the two last committed
 // displacements and loads (the secant predictor of the next step) and the history of every
 // quadrature point, one file per process (docs/run.md, "Checkpoints and --resume").
+#include "solver/free_body_checkpoint.h"
+
 #include "solver/free_body_problem.h"
 
 #include "solver/free_body_problem_impl.h"
@@ -37,10 +39,49 @@ void get_tensors(const std::vector<double> &in, std::size_t point,
     t[tensor_index[k][0]][tensor_index[k][1]] = in[6 * point + k];
 }
 
+/// The file of this process, checked to belong to the set `expected` describes.
+ArchiveReader open_checked(const std::filesystem::path &source, const CheckpointStamp &expected) {
+  auto r = ArchiveReader::read(source, kind, kind_version);
+  if (r.header().run_id != expected.run_id)
+    throw InputError("--resume: " + source.string() +
+                     " belongs to another run than the stepper checkpoint (run " +
+                     r.header().run_id + ", not " + expected.run_id + ")");
+  if (r.get<std::uint64_t>("sequence") != expected.sequence)
+    throw InputError("--resume: " + source.string() + " was written at attempt " +
+                     std::to_string(r.get<std::uint64_t>("sequence")) +
+                     ", the stepper checkpoint at " + std::to_string(expected.sequence) +
+                     " (a kill while writing?); start afresh without --resume");
+  return r;
+}
+
+/// Throws on every process if `error` is set on any.
+void agree(const std::string &error, MPI_Comm comm) {
+  if (dealii::Utilities::MPI::max(error.empty() ? 0u : 1u, comm) != 0)
+    throw InputError(!error.empty() ? error
+                                    : "--resume: the checkpoint of another process is unusable");
+}
+
 const std::array<const char *, 4> vector_names = {"committed_solution", "previous_solution",
                                                   "committed_load", "previous_load"};
 
 } // namespace
+
+void check_free_body_checkpoint(const std::filesystem::path &file, const CheckpointStamp &expected,
+                                MPI_Comm comm) {
+  const unsigned rank = dealii::Utilities::MPI::this_mpi_process(comm);
+  const unsigned size = dealii::Utilities::MPI::n_mpi_processes(comm);
+  std::string error;
+  try {
+    const auto r = open_checked(rank_file(file, rank, size), expected);
+    if (r.get<std::uint32_t>("n_processes") != size)
+      throw InputError("--resume: " + rank_file(file, rank, size).string() + " was written by " +
+                       std::to_string(r.get<std::uint32_t>("n_processes")) +
+                       " process(es), this run has " + std::to_string(size));
+  } catch (const InputError &e) {
+    error = e.what();
+  }
+  agree(error, comm);
+}
 
 void FreeBodyProblem::save_checkpoint(const std::filesystem::path &file,
                                       const CheckpointStamp &stamp) const {
@@ -99,16 +140,7 @@ void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file,
   // Every process checks and reads its own file; all of them stop if one file is unusable.
   std::string error;
   try {
-    const auto r = ArchiveReader::read(source, kind, kind_version);
-    if (r.header().run_id != expected.run_id)
-      throw InputError("--resume: " + source.string() +
-                       " belongs to another run than the stepper checkpoint (run " +
-                       r.header().run_id + ", not " + expected.run_id + ")");
-    if (r.get<std::uint64_t>("sequence") != expected.sequence)
-      throw InputError("--resume: " + source.string() + " was written at attempt " +
-                       std::to_string(r.get<std::uint64_t>("sequence")) +
-                       ", the stepper checkpoint at " + std::to_string(expected.sequence) +
-                       " (a kill while writing?); start afresh without --resume");
+    const auto r = open_checked(source, expected);
     if (r.get<std::uint32_t>("n_processes") != size || r.get<std::uint32_t>("rank") != rank ||
         r.get<std::uint64_t>("n_dofs") != m.dof_handler->n_dofs() ||
         r.get<std::uint64_t>("n_owned_dofs") != n_owned || r.get<std::uint64_t>("n_points") != n)
@@ -126,9 +158,7 @@ void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file,
   } catch (const InputError &e) {
     error = e.what();
   }
-  if (dealii::Utilities::MPI::max(error.empty() ? 0u : 1u, m.comm) != 0)
-    throw InputError(!error.empty() ? error
-                                    : "--resume: the checkpoint of another process is unusable");
+  agree(error, m.comm);
 
   for (std::size_t q = 0; q < n; ++q) {
     auto &pt = m.points[q];
