@@ -54,11 +54,20 @@ ArchiveReader open_checked(const std::filesystem::path &source, const Checkpoint
   return r;
 }
 
-/// Throws on every process if `error` is set on any.
+/// Throws on every process if `error` is set on any, with the message of the first process
+/// that failed (rank 0 prints it).
 void agree(const std::string &error, MPI_Comm comm) {
-  if (dealii::Utilities::MPI::max(error.empty() ? 0u : 1u, comm) != 0)
-    throw InputError(!error.empty() ? error
-                                    : "--resume: the checkpoint of another process is unusable");
+  const unsigned rank = dealii::Utilities::MPI::this_mpi_process(comm);
+  const unsigned size = dealii::Utilities::MPI::n_mpi_processes(comm);
+  const unsigned first = dealii::Utilities::MPI::min(error.empty() ? size : rank, comm);
+  if (first == size)
+    return;
+  unsigned long n = error.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, static_cast<int>(first), comm);
+  std::string message = error;
+  message.resize(n);
+  MPI_Bcast(message.data(), static_cast<int>(n), MPI_CHAR, static_cast<int>(first), comm);
+  throw InputError(message);
 }
 
 const std::array<const char *, 4> vector_names = {"committed_solution", "previous_solution",
