@@ -16,6 +16,8 @@ add_library(roche_app STATIC
   output_parameters.cc
   parameter_file.cc
   plotting.cc
+  resume_key.cc
+  run_checkpoint.cc
   run_outputs.cc
   subprocess_runner.cc
   case_sections/accuracy_section.cc

@@ -9,7 +9,9 @@
 #include "app/command.h"
 #include "app/json.h"
 #include "app/plotting.h"
+#include "app/resume_key.h"
 #include "app/summaries/dem_summary.h"
+#include "base/binary_archive.h"
 #include "base/constants.h"
 #include "base/errors.h"
 #include "dem/checkpoint.h"
@@ -97,13 +99,17 @@ void print_header(const CaseSystem &system, int threads) {
 /// --resume: the checkpoint of a killed or stopped run, refused when it was written with other
 /// inputs. Without --resume an existing checkpoint is only mentioned (it is replaced at this
 /// run's first checkpoint) and an empty checkpoint is returned.
+/// The case's parameters (`input_key`) are checked first, then the DEM's physics key; `force`
+/// (--resume --force) continues despite a difference.
 dem::Checkpoint resume_checkpoint(bool resume, const std::filesystem::path &checkpoint_file,
-                                  const std::string &run_key, double R1, const std::string &unit) {
+                                  const std::string &input_key, const std::string &run_key,
+                                  bool force, double R1, const std::string &unit) {
   dem::Checkpoint checkpoint;
   if (resume) {
     checkpoint = dem::read_checkpoint(checkpoint_file);
+    check_resume_key(input_key, checkpoint.input_key, checkpoint_file, force);
     const std::string mismatch = dem::key_mismatch(checkpoint.key, run_key);
-    if (!mismatch.empty())
+    if (!mismatch.empty() && !force)
       throw InputError("--resume: " + checkpoint_file.string() +
                        " was written with other inputs (" + mismatch +
                        "); resume with the same case and parameters, or start afresh without "
@@ -296,7 +302,8 @@ public:
     return {{"no-plots", "", "write the data files only, draw no pictures"},
             {"resume", "",
              "continue a killed or time-limited run from dem-checkpoint.bin in "
-             "the output folder"}};
+             "the output folder"},
+            resume_force_option()};
   }
 
   int run(const CommandContext &context) const override;
@@ -332,7 +339,10 @@ int DemCommand::run(const CommandContext &context) const {
   const std::string run_key = dem::checkpoint_key(key, ps, is);
 
   // A resumed run takes everything from the checkpoint (the pile is neither built nor read).
-  dem::Checkpoint checkpoint = resume_checkpoint(resume, checkpoint_file, run_key, R1, unit);
+  const std::string input_key = dem_input_key(*context.parameters);
+  dem::Checkpoint checkpoint = resume_checkpoint(resume, checkpoint_file, input_key, run_key,
+                                                 context.has_option("force"), R1, unit);
+  const std::string run_id = resume ? checkpoint.run_id : new_run_id();
   bool pile_loaded = false;
   const dem::RubblePile pile =
       obtain_pile(resume, checkpoint, dp, key, shape, pile_settings, pile_loaded);
@@ -388,6 +398,8 @@ int DemCommand::run(const CommandContext &context) const {
   };
   protocol.on_checkpoint = [&] {
     dem::Checkpoint c;
+    c.run_id = run_id;
+    c.input_key = input_key;
     c.key = run_key;
     c.pile = pile;
     c.pile.particles = dem::Particles{}; // the system holds them

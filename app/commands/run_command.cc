@@ -9,10 +9,13 @@
 #include "app/finite_element_model.h"
 #include "app/lift_off_search.h"
 #include "app/plotting.h"
+#include "app/resume_key.h"
+#include "app/run_checkpoint.h"
 #include "app/run_outputs.h"
 #include "app/summaries/run_summary.h"
 #include "base/errors.h"
 #include "loads/surface_analysis.h"
+#include "mesh/mesh_cache.h"
 #include "solver/free_body_problem.h"
 #include "solver/orbit_stepper.h"
 
@@ -33,35 +36,6 @@ struct Screen {
   void say(const std::string &line) const {
     if (root)
       std::cout << line << std::endl;
-  }
-};
-
-/// --resume: the stepper state and the load path a killed run left in its output folder.
-struct RunCheckpoint {
-  std::filesystem::path state_file; ///< checkpoint-stepper.txt
-  std::filesystem::path path_file;  ///< checkpoint-load-path.txt
-
-  explicit RunCheckpoint(const std::filesystem::path &dir)
-      : state_file(dir / "checkpoint-stepper.txt")
-      , path_file(dir / "checkpoint-load-path.txt") {}
-
-  /// Checked before any work: resuming needs both files.
-  void require(const std::filesystem::path &dir) const {
-    if (!(std::filesystem::exists(state_file) && std::filesystem::exists(path_file)))
-      throw InputError("--resume: no checkpoint in " + dir.string() +
-                       " (checkpoint-stepper.txt and checkpoint-load-path.txt)");
-  }
-
-  /// The stepper state to continue from, with the problem's load path restored.
-  solver::StepperState restore(solver::FreeBodyProblem &fe, double R, const Screen &screen) const {
-    std::ifstream in(state_file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    const auto state = solver::StepperState::deserialise(text.str());
-    screen.say("  resuming from the checkpoint at d = " + std::to_string(state.distance / R) +
-               " R1");
-    fe.load_checkpoint(path_file);
-    return state;
   }
 };
 
@@ -130,9 +104,7 @@ solver::StepperState step_orbit(solver::FreeBodyProblem &fe, const solver::Orbit
           write_quadrature_points(fe, dir / "failure-map-onset.csv");
           onset_written = true;
         }
-        fe.save_checkpoint(checkpoint.path_file);
-        if (screen.root)
-          write_file_atomically(checkpoint.state_file, s.serialise());
+        checkpoint.save(fe, s);
       },
       state);
   if (!ramp_written && state.ramp_done)
@@ -141,8 +113,7 @@ solver::StepperState step_orbit(solver::FreeBodyProblem &fe, const solver::Orbit
   fe.rollback();
   fe.write_fields(fields_dir / "last-converged", "last converged");
   write_quadrature_points(fe, dir / "failure-map-collapse.csv");
-  if (screen.root)
-    write_file_atomically(checkpoint.state_file, state.serialise());
+  checkpoint.save(fe, state);
   return state;
 }
 
@@ -207,7 +178,8 @@ public:
            "A killed run continues with --resume.";
   }
   std::vector<OptionSpec> options() const override {
-    return {{"resume", "", "continue a killed run from its last checkpoint in the output folder"}};
+    return {{"resume", "", "continue a killed run from its last checkpoint in the output folder"},
+            resume_force_option()};
   }
   void declare_parameters(dealii::ParameterHandler &prm) const override {
     declare_case_parameters(prm);
@@ -228,9 +200,21 @@ int RunCommand::run(const CommandContext &context) const {
   const auto &system = setup.system;
   const double R = system.primary.radius;
   const bool resume = context.has_option("resume");
-  const RunCheckpoint checkpoint(dir);
+  // The checkpoint set is checked against these inputs before anything is written.
+  RunCheckpoint checkpoint(dir,
+                           run_input_key(*context.parameters,
+                                         mesh::mesh_cache_key(system.shape, settings.mesh),
+                                         settings.solver.element_degree, settings.mesh.element_size,
+                                         dealii::Utilities::MPI::n_mpi_processes(comm)),
+                           comm);
+  if (resume && !std::filesystem::exists(checkpoint.stepper_file()))
+    throw InputError("--resume: no checkpoint in " + dir.string() + " (" +
+                     checkpoint.stepper_file().filename().string() + ")");
+  solver::StepperState start;
   if (resume)
-    checkpoint.require(dir);
+    start = checkpoint.open(context.has_option("force"));
+  else
+    checkpoint.start();
 
   screen.say("roche run: case '" + context.case_name + "' -> " + dir.string() + "\n");
   if (settings.resolution)
@@ -248,8 +232,13 @@ int RunCommand::run(const CommandContext &context) const {
   const solver::ProblemInfo info = fe.info();
   print_model(*model, info, case_loads, screen);
 
-  const solver::StepperState start =
-      resume ? checkpoint.restore(fe, R, screen) : solver::StepperState{};
+  if (resume) {
+    screen.say("  resuming from the checkpoint at d = " + std::to_string(start.distance / R) +
+               " R1");
+    checkpoint.restore(fe);
+    if (screen.root)
+      checkpoint.trim_steps_log(dir / "steps.csv", start.next_index);
+  }
   const solver::StepperState state =
       step_orbit(fe, settings.orbit, R, start, resume, checkpoint, dir, screen);
 
