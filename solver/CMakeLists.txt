@@ -5,6 +5,13 @@ add_library(roche_solver STATIC
   solver_parameters.cc
   rigid_body_modes.cc
   linear_solver.cc
+  discrete_body.cc
+  free_body_setup.cc
+  self_gravity_cache.cc
+  external_load.cc
+  assembly.cc
+  newton_solver.cc
+  field_statistics.cc
   free_body_problem.cc
   free_body_output.cc)
 target_link_libraries(roche_solver PUBLIC roche_base roche_materials Eigen3::Eigen)

@@ -1,7 +1,6 @@
 #pragma once
-// The strain of the displacement at the quadrature points of one cell: the part the residual
-// and the tangent assembly share. Both must see the same strain at a point (the tangent is the
-// derivative of that residual), so it is computed in one place.
+// The strain of the displacement at the quadrature points of one cell, and the shape-function
+// gradients there: the part the residual and the tangent assembly share (solver/assembly.cc).
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
@@ -35,6 +34,18 @@ public:
     values.reinit(cell);
     cell->get_dof_indices(indices);
     u.extract_subvector_to(indices.begin(), indices.end(), u_cell.begin());
+  }
+
+  /// Moves to `cell` without reading a displacement (the tangent needs only the gradients).
+  void reinit(const dealii::DoFHandler<3>::active_cell_iterator &cell) {
+    values.reinit(cell);
+    cell->get_dof_indices(indices);
+  }
+
+  /// The shape-function gradients at quadrature point q into shape_grad(i).
+  void gradients_at(unsigned q) {
+    for (unsigned i = 0; i < n_dofs_; ++i)
+      grad[i] = values.shape_grad(i, q);
   }
 
   /// The strain at quadrature point q; afterwards shape_grad(i) holds the gradients there.

@@ -1,32 +1,12 @@
 #pragma once
 // What the orbit stepper needs from an equilibrium solve at one orbital distance. The FE problem
 // (solver/free_body_problem.h) implements it; tests implement it with small closed-form models.
+#include "solver/solve_result.h"
+
 #include <filesystem>
 #include <string>
 
 namespace roche::solver {
-
-/// Outcome and diagnostics of one attempted equilibrium solve (not yet committed).
-struct StepResult {
-  bool converged = false;
-  std::string failure_reason; ///< why it did not converge (empty when converged)
-  unsigned newton_iterations = 0;
-  unsigned linear_iterations = 0;     ///< summed over the Newton iterations
-  double final_residual = 0;          ///< relative to the load norm
-  double plastic_volume_fraction = 0; ///< volume fraction at yield (on the cone or apex)
-  double max_utilisation = 0;         ///< max over quadrature points of sqrt(J2)/(k - s I1)
-  double mean_utilisation = 0;        ///< volume average of the same
-  double max_displacement = 0;        ///< [m]
-  double displacement_norm = 0;       ///< volume-averaged |u| [m]
-  /// Volume-averaged |u - u_committed| [m]: the incremental compliance is this over the change
-  /// of the tidal load parameter (R1/d)^3.
-  double displacement_increment_norm = 0;
-  double plastic_strain_increment = 0; ///< max accumulated plastic strain increment of the step
-  double max_accumulated_plastic_strain = 0;
-  double predictor_factor = 0;     ///< secant extrapolation used for the start (0: none)
-  double assembly_seconds = 0;     ///< wall time in assembly (loads, residuals, tangents) [s]
-  double linear_solve_seconds = 0; ///< wall time in linear solves incl. preconditioners [s]
-};
 
 class EquilibriumProblem {
 public:
@@ -34,7 +14,7 @@ public:
   /// Solve for equilibrium at orbital distance `distance` [m] with the load scaled by
   /// `load_factor` in (0, 1], starting from the last committed state. Never throws for a
   /// failed solve: it returns converged = false (the stepper bisects).
-  virtual StepResult solve_at(double distance, double load_factor) = 0;
+  virtual SolveResult solve_at(double distance, double load_factor) = 0;
   /// Accept the last converged solve as the new history (plastic strains, displacement).
   virtual void commit() = 0;
   /// Discard the last solve; the committed state stays.

@@ -76,15 +76,16 @@ void FreeBodyProblem::write_fields(const std::filesystem::path &directory,
         const double w = pt.JxW;
         volume += w;
         for (unsigned k = 0; k < 6; ++k) {
-          sums[k] += w * pt.stress[tensor_index[k][0]][tensor_index[k][1]];
-          sums[9 + k] += w * pt.trial.plastic_strain[tensor_index[k][0]][tensor_index[k][1]];
+          sums[k] += w * pt.trial.stress[tensor_index[k][0]][tensor_index[k][1]];
+          sums[9 + k] +=
+              w * pt.trial.history.plastic_strain[tensor_index[k][0]][tensor_index[k][1]];
         }
-        sums[6] += w * dealii::trace(pt.stress);
-        const auto s = dealii::deviator(pt.stress);
+        sums[6] += w * dealii::trace(pt.trial.stress);
+        const auto s = dealii::deviator(pt.trial.stress);
         sums[7] += w * std::sqrt(0.5 * (s * s));
-        sums[8] += w * pt.utilisation;
-        sums[15] += w * pt.trial.accumulated_plastic_strain;
-        sums[16] += w * (pt.region != materials::ReturnRegion::elastic ? 1.0 : 0.0);
+        sums[8] += w * pt.trial.utilisation;
+        sums[15] += w * pt.trial.history.accumulated_plastic_strain;
+        sums[16] += w * (pt.trial.region != materials::ReturnRegion::elastic ? 1.0 : 0.0);
         for (unsigned d = 0; d < 3; ++d)
           sums[17 + d] += w * pt.body_force[d];
       }
@@ -177,12 +178,12 @@ void FreeBodyProblem::save_checkpoint(const std::filesystem::path &file) const {
       VecRestoreArrayRead(*v, &a);
     }
     for (const auto &pt : m.points) {
-      put_tensor(out, pt.committed.plastic_strain);
-      put(out, pt.committed.accumulated_plastic_strain);
-      put_tensor(out, pt.committed_strain);
-      put_tensor(out, pt.committed_stress);
-      put(out, pt.committed_utilisation);
-      put(out, static_cast<int>(pt.committed_region));
+      put_tensor(out, pt.committed.history.plastic_strain);
+      put(out, pt.committed.history.accumulated_plastic_strain);
+      put_tensor(out, pt.committed.strain);
+      put_tensor(out, pt.committed.stress);
+      put(out, pt.committed.utilisation);
+      put(out, static_cast<int>(pt.committed.region));
     }
     if (!out)
       throw ComputationError("writing checkpoint " + temporary.string() + " failed");
@@ -221,14 +222,14 @@ void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file) {
     in.read(reinterpret_cast<char *>(values.data()),
             static_cast<std::streamsize>(sizeof(double) * n_owned));
   for (auto &pt : m.points) {
-    get_tensor(in, pt.committed.plastic_strain);
-    get(in, pt.committed.accumulated_plastic_strain);
-    get_tensor(in, pt.committed_strain);
-    get_tensor(in, pt.committed_stress);
-    get(in, pt.committed_utilisation);
+    get_tensor(in, pt.committed.history.plastic_strain);
+    get(in, pt.committed.history.accumulated_plastic_strain);
+    get_tensor(in, pt.committed.strain);
+    get_tensor(in, pt.committed.stress);
+    get(in, pt.committed.utilisation);
     int region = 0;
     get(in, region);
-    pt.committed_region = static_cast<materials::ReturnRegion>(region);
+    pt.committed.region = static_cast<materials::ReturnRegion>(region);
   }
   if (!in)
     throw InputError("checkpoint " + source.string() + " is truncated");

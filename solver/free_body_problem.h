@@ -8,6 +8,7 @@
 // The header is light on purpose (pimpl): commands and the stepper include it without pulling
 // in the deal.II finite-element headers.
 #include "materials/stress_update.h"
+#include "solver/discrete_body.h"
 #include "solver/equilibrium_problem.h"
 #include "solver/solve_result.h"
 #include "solver/solver_parameters.h"
@@ -99,18 +100,15 @@ struct QuadraturePointView {
   dealii::Tensor<1, 3> body_force; ///< equilibrated b at the last solve [m s^-2]
 };
 
-struct ProblemInfo {
+/// The discrete body (volume, mass, density scale, centre of mass, inertia: its own record,
+/// solver/discrete_body.h) and the discretisation that measured it.
+struct ProblemInfo : DiscreteBody {
   unsigned n_processes = 1;
   unsigned long n_cells = 0;
   unsigned long n_dofs = 0;
   unsigned long n_quadrature_points = 0;
   unsigned degree = 2;
-  std::string mapping; ///< "linear" or "quadratic (isoparametric)"
-  double volume = 0;   ///< of the mapped mesh [m^3]
-  double mass = 0;     ///< [kg], int rho dV over the mapped mesh
-  /// Factor the mass correction applied to the given density (field); 1 without one.
-  double density_scale = 1;
-  dealii::Point<3> centre_of_mass;       ///< mass-weighted (density field) [m]
+  std::string mapping;                   ///< "linear" or "quadratic (isoparametric)"
   std::string linear_solver;             ///< what `automatic` resolved to
   double setup_time = 0;                 ///< constructor wall time [s]
   double self_gravity_time = 0;          ///< evaluating it (once per mesh) [s]
@@ -136,8 +134,8 @@ public:
   /// non-convergence: the result says so (the trial state is then meaningless until
   /// rollback() or the next solve). Collective.
   SolveResult solve(double distance, double load_factor);
-  /// The same, reported as the orbit stepper's StepResult (the full report: last_solve()).
-  StepResult solve_at(double distance, double load_factor) override;
+  /// The orbit stepper's name for solve().
+  SolveResult solve_at(double distance, double load_factor) override;
   const SolveResult &last_solve() const;
   /// Accept the trial state of the last converged solve as the new committed state.
   /// Throws ComputationError if the last solve did not converge.

@@ -1,8 +1,11 @@
 #pragma once
-// Internal: the data of FreeBodyProblem, shared by its translation units (setup and Newton in
-// free_body_problem.cc, field output in free_body_output.cc). Not part of the public API.
+// Internal: the data of FreeBodyProblem, shared by its translation units (docs/solver.md lists
+// which file holds which part). Not part of the public API.
+#include "solver/discrete_body.h"
 #include "solver/free_body_problem.h"
 #include "solver/linear_solver.h"
+#include "solver/newton_solver.h"
+#include "solver/quadrature_point_data.h"
 #include "solver/rigid_body_modes.h"
 
 #include <deal.II/base/conditional_ostream.h>
@@ -23,27 +26,12 @@
 
 namespace roche::solver {
 
-/// Everything a quadrature point carries.
-struct QuadraturePointData {
-  dealii::Point<3> x;                ///< mapped position [m]
-  double JxW = 0;                    ///< [m^3]
-  double density = 0;                ///< [kg m^-3], BodyLoads' density (field) here, mass-corrected
-  dealii::Tensor<1, 3> self_gravity; ///< cached once per mesh [m s^-2]
-  dealii::Tensor<1, 3> body_force;   ///< equilibrated total b of the current load [m s^-2]
-  materials::MaterialPointState committed;
-  materials::MaterialPointState trial;
-  // What the fields were at the last commit (rollback restores them without a re-assembly).
-  dealii::SymmetricTensor<2, 3> committed_strain, committed_stress;
-  double committed_utilisation = 0;
-  materials::ReturnRegion committed_region = materials::ReturnRegion::elastic;
-  dealii::SymmetricTensor<2, 3> strain;
-  dealii::SymmetricTensor<2, 3> stress;
-  double utilisation = 0;
-  double yield_value = 0;
-  materials::ReturnRegion region = materials::ReturnRegion::elastic;
-};
-
-struct FreeBodyProblem::Impl {
+/// Where each member is used: setup (free_body_setup.cc), the discrete body
+/// (discrete_body.cc), self-gravity (self_gravity_cache.cc), the external load
+/// (external_load.cc), residual and tangent (assembly.cc), statistics (field_statistics.cc),
+/// commit/rollback and the predictor (free_body_problem.cc), output and checkpoints
+/// (free_body_output.cc).
+struct FreeBodyProblem::Impl final : NewtonSystem {
   Impl(MPI_Comm comm, const SolverParameters &parameters,
        std::shared_ptr<const materials::StressUpdate> material, BodyLoads loads,
        SurfaceProjection projection);
@@ -86,38 +74,45 @@ struct FreeBodyProblem::Impl {
 
   std::unique_ptr<RigidBodyModes> modes;
   std::unique_ptr<LinearSolver> linear_solver;
+  std::unique_ptr<NewtonSolver> newton;
 
   std::vector<QuadraturePointData> points;
   /// First index into `points` of each locally owned active cell, by active_cell_index().
   std::vector<unsigned> cell_offset;
   unsigned n_q = 0;
 
-  bool matrix_valid = false;
-  bool matrix_elastic = false; ///< assembled with every point in the elastic region
   bool last_converged = false;
-  bool has_trial = false;
   std::array<double, 6> last_multipliers{};
   SolveResult last_solve;
 
+  /// The discrete body is the base of info (ProblemInfo derives from DiscreteBody).
   ProblemInfo info;
 
-  // Setup
+  // Setup (free_body_setup.cc, self_gravity_cache.cc)
   void setup_mesh(const dealii::Triangulation<3> &mesh);
   void setup_dofs();
+  /// Positions, weights and densities of the quadrature points; the discrete body.
   void setup_quadrature_points();
+  /// Self-gravity at every quadrature point, evaluated once per mesh.
+  void cache_self_gravity();
   void setup_rigid_modes();
 
-  /// b at every quadrature point for (d, factor), equilibrated; assembles external_load.
+  /// b at every quadrature point for (d, factor), equilibrated; assembles external_load
+  /// (external_load.cc).
   LoadBalance assemble_external_load(double distance, double load_factor);
-  /// residual = F_ext - F_int(u) with trial stress updates at every point; ||residual||.
-  /// `all_elastic` tells whether every point stayed in the elastic region.
-  double assemble_residual(const dealii::PETScWrappers::MPI::Vector &u, bool &all_elastic);
-  /// Consistent tangent at u (trial states recomputed).
-  void assemble_matrix(const dealii::PETScWrappers::MPI::Vector &u, bool &all_elastic);
+
+  // NewtonSystem (assembly.cc): residual = F_ext - F_int(u), tangent from the same return map.
+  double evaluate_residual(const dealii::PETScWrappers::MPI::Vector &u, bool &all_elastic) override;
+  void assemble_tangent() override;
+  LinearSolveReport solve_tangent(bool tangent_changed, double rtol, double atol,
+                                  bool lagged_preconditioner,
+                                  dealii::PETScWrappers::MPI::Vector &du) override;
+  bool symmetric_tangent() const override;
+
   /// The secant starting guess for the current external load, or false when there is none
   /// (fewer than two commits, load change not along the last one).
   bool secant_prediction(dealii::PETScWrappers::MPI::Vector &guess, double &factor) const;
-  /// Field statistics of the trial state into `result`.
+  /// Field statistics of the trial state into `result` (field_statistics.cc).
   void compute_statistics(SolveResult &result);
 };
 

@@ -345,7 +345,6 @@ void LinearSolver::build_augmented(Mat A) {
       MPI_Scan(&tmp, &aug_first, 1, MPIU_INT, MPI_SUM, comm_);
       aug_first -= aug_local;
     }
-    const PetscInt extra_owner_first = n_global_; // extra rows live at the end of the last rank
     std::vector<PetscInt> d_nnz(aug_local, 0), o_nnz(aug_local, 0);
     for (PetscInt i = rs; i < re; ++i) {
       PetscInt ncols;
@@ -361,7 +360,6 @@ void LinearSolver::build_augmented(Mat A) {
         d_nnz[n_local + k] = n_local + 1;
         o_nnz[n_local + k] = n_global_ - n_local;
       }
-    (void)extra_owner_first;
     check(MatCreate(comm_, &augmented_), "MatCreate");
     check(MatSetSizes(augmented_, aug_local, aug_local, aug_global, aug_global), "MatSetSizes");
     check(MatSetType(augmented_, MATAIJ), "MatSetType");

@@ -20,7 +20,7 @@ struct StepRecord {
   bool accepted = false;
   double compliance_ratio = 0; ///< incremental compliance / that of the first inward step
   double wall_seconds = 0;
-  StepResult result;
+  SolveResult result;
 };
 
 /// Where the run stands; saved with every checkpoint so --resume continues exactly.

@@ -29,6 +29,9 @@ struct LoadBalance {
   double residual_torque = 0;         ///< [N m]
 };
 
+/// Outcome and diagnostics of one attempted equilibrium solve (not yet committed); also what the
+/// orbit stepper records of every attempt (StepRecord::result; a model problem in a test fills
+/// the fields it has).
 struct SolveResult {
   bool converged = false;
   /// Empty on success; else why Newton stopped (max iterations, line search, linear solver,

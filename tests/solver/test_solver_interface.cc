@@ -70,7 +70,7 @@ TEST(SolverInterface, FailureIsReportedAndRollbackRestoresTheCommittedState) {
   EXPECT_GT(next.max_plastic_strain_increment, 0);
   EXPECT_GT(next.displacement_increment_norm, 0);
   EXPECT_LT(next.displacement_increment_norm, next.displacement_norm);
-  const StepResult step = problem->solve_at(0, 0.75);
+  const SolveResult step = problem->solve_at(0, 0.75);
   EXPECT_TRUE(step.converged);
   EXPECT_NEAR(step.plastic_volume_fraction, next.plastic_volume_fraction, 1e-12);
 }

@@ -24,9 +24,9 @@ public:
       : lambda_onset(std::pow(1 / d_onset_RM, 3))
       , lambda_collapse(std::pow(1 / d_collapse_RM, 3)) {}
 
-  StepResult solve_at(double distance, double load_factor) override {
+  SolveResult solve_at(double distance, double load_factor) override {
     ++solves;
-    StepResult r;
+    SolveResult r;
     const double lambda = load_factor * std::pow(R / distance, 3);
     if (lambda >= lambda_collapse) {
       r.converged = false;
