@@ -1,9 +1,9 @@
 #pragma once
-// The free-body finite-element problem at one orbital distance (design.md §3-5, docs/solver.md):
-// quasi-static, small-strain, elastic-plastic equilibrium of an unsupported, self-gravitating,
-// tidally loaded body on tetrahedra. Set up once per mesh (DoFs, sparsity, rigid modes,
-// self-gravity at the quadrature points); then solve_at(distance, load factor) as often as the
-// orbit stepper needs, with commit()/rollback() of the plastic history in between.
+// The free-body finite-element problem at one orbital distance (docs/theory.md#free-body,
+// docs/solver.md): quasi-static, small-strain, elastic-plastic equilibrium of an unsupported,
+// self-gravitating, tidally loaded body on tetrahedra. Set up once per mesh (DoFs, sparsity, rigid
+// modes, self-gravity at the quadrature points); then solve_at(distance, load factor) as often as
+// the orbit stepper needs, with commit()/rollback() of the plastic history in between.
 //
 // The header is light on purpose (pimpl): commands and the stepper include it without pulling
 // in the deal.II finite-element headers.
@@ -71,7 +71,7 @@ struct BodyLoads {
   std::shared_ptr<const loads::OrbitalField> orbital_field;
   std::vector<SurfaceTraction> tractions;
   /// Inertia relief: subtract the rigid acceleration a0 + alpha x (x - x_c) that carries the
-  /// net force and torque of the discrete load (design.md §3). Off only in tests.
+  /// net force and torque of the discrete load (docs/theory.md#inertia-relief). Off only in tests.
   bool equilibrate = true;
 };
 

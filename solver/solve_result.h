@@ -1,5 +1,6 @@
 #pragma once
-// What one quasi-static solve at one orbital distance and load factor reports (design.md §5.3).
+// What one quasi-static solve at one orbital distance and load factor reports
+// (docs/theory.md#step-record).
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct NewtonIteration {
   bool nonmonotone = false;    ///< no line-search trial lowered ||R||: the full step was taken
 };
 
-/// Net force and torque of the discrete load before the inertia-relief correction (design.md §3).
+/// Net force and torque of the discrete load before the inertia-relief correction
+/// (docs/theory.md#inertia-relief).
 struct LoadBalance {
   double net_force = 0;               ///< |sum rho b dV + sum t dA| [N]
   double net_torque = 0;              ///< about the discrete centre of mass [N m]
