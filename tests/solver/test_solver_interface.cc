@@ -75,6 +75,61 @@ TEST(SolverInterface, FailureIsReportedAndRollbackRestoresTheCommittedState) {
   EXPECT_NEAR(step.plastic_volume_fraction, next.plastic_volume_fraction, 1e-12);
 }
 
+/// A material that counts its return-map evaluations.
+class CountingStressUpdate final : public materials::StressUpdate {
+public:
+  explicit CountingStressUpdate(std::shared_ptr<const materials::StressUpdate> inner)
+      : inner_(std::move(inner)) {}
+  materials::StressUpdateResult update(const materials::Strain &strain,
+                                       const materials::MaterialPointState &old) const override {
+    ++calls;
+    return inner_->update(strain, old);
+  }
+  bool symmetric_tangent() const override { return inner_->symmetric_tangent(); }
+  materials::Tangent elastic_tangent() const override { return inner_->elastic_tangent(); }
+  std::string describe() const override { return inner_->describe(); }
+  mutable unsigned long calls = 0;
+
+private:
+  std::shared_ptr<const materials::StressUpdate> inner_;
+};
+
+// One return map per quadrature point per residual evaluation, none in the tangent assembly:
+// with full Newton steps (no line search, no predictor) a plastic solve evaluates the residual
+// once at the start and once per Newton iteration, and assembles a new (plastic) tangent in
+// every iteration; the tangent reuses the return map of the residual at the same displacement.
+TEST(SolverInterface, OneReturnMapPerPointPerNewtonIteration) {
+  dealii::Triangulation<3> mesh;
+  test::make_shell(mesh, a, b, 0);
+  materials::MaterialParameters m;
+  m.youngs_modulus = 1e8;
+  m.poisson_ratio = 0.3;
+  m.cohesion = C;
+  m.friction_angle = m.dilatancy_angle = phi;
+  const double p = test::mohr_coulomb_sphere_limit_pressure(a, b, C, phi);
+  BodyLoads loads;
+  loads.density = 1000;
+  loads.tractions.push_back(
+      {0, [p](const dealii::Point<3> &, const dealii::Tensor<1, 3> &n) { return -p * n; }});
+  SolverParameters prm;
+  prm.line_search = false;
+  prm.secant_predictor = false;
+  auto material = std::make_shared<CountingStressUpdate>(materials::make_stress_update(m));
+  FreeBodyProblem problem(MPI_COMM_WORLD, mesh, prm, material, loads, test::shell_projection(a, b));
+  material->calls = 0;
+  const SolveResult r = problem.solve(0, 0.7);
+  ASSERT_TRUE(r.converged) << r.failure_reason;
+  ASSERT_GT(r.plastic_volume_fraction, 0);
+  unsigned assembled = 0;
+  for (const auto &it : r.history)
+    assembled += it.iteration < r.newton_iterations && !it.tangent_reused ? 1 : 0;
+  ASSERT_GT(r.newton_iterations, 1u);
+  EXPECT_GT(assembled, 1u); // plastic tangents were assembled (a second pass would show)
+  unsigned long local_points = 0;
+  problem.for_each_quadrature_point([&](const QuadraturePointView &) { ++local_points; });
+  EXPECT_EQ(material->calls, local_points * (1 + r.newton_iterations));
+}
+
 TEST(SolverInterface, CheckpointRoundTrips) {
   const auto file = std::filesystem::temp_directory_path() / "roche_solver_checkpoint_test.bin";
   auto problem = coarse_shell();
