@@ -15,7 +15,7 @@ OnsetCriterion::OnsetCriterion(OnsetMeasure measure, double threshold, double va
     , threshold(threshold)
     , value_after_ramp(value_after_ramp) {}
 
-double OnsetCriterion::measure(const StepResult &result) const {
+double OnsetCriterion::measure(const SolveResult &result) const {
   switch (measure_kind) {
   case OnsetMeasure::plastic_volume_growth:
     return result.plastic_volume_fraction;
@@ -30,7 +30,7 @@ double OnsetCriterion::excess(double measured) const {
 ComplianceMonitor::ComplianceMonitor(double divergence_factor)
     : divergence_factor(divergence_factor) {}
 
-double ComplianceMonitor::incremental_compliance(const StepResult &result, double load_change) {
+double ComplianceMonitor::incremental_compliance(const SolveResult &result, double load_change) {
   return result.displacement_increment_norm / load_change;
 }
 
@@ -113,7 +113,7 @@ std::string describe(const StopDecision &decision) {
   return "";
 }
 
-void reject_non_finite(StepResult &result) {
+void reject_non_finite(SolveResult &result) {
   if (!std::isfinite(result.displacement_increment_norm) ||
       !std::isfinite(result.max_utilisation)) {
     result.converged = false;

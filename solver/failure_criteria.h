@@ -26,11 +26,11 @@ public:
   OnsetCriterion(OnsetMeasure measure, double threshold, double value_after_ramp);
 
   /// The measured quantity of one solve.
-  double measure(const StepResult &result) const;
+  double measure(const SolveResult &result) const;
   /// Signed excess over the onset threshold of a measured value: > 0 past onset.
   double excess(double measured) const;
-  double excess(const StepResult &result) const { return excess(measure(result)); }
-  bool past_onset(const StepResult &result) const { return excess(result) > 0; }
+  double excess(const SolveResult &result) const { return excess(measure(result)); }
+  bool past_onset(const SolveResult &result) const { return excess(result) > 0; }
 
 private:
   OnsetMeasure measure_kind;
@@ -46,7 +46,7 @@ public:
   explicit ComplianceMonitor(double divergence_factor);
 
   /// |du| / d lambda of a converged step whose tidal load parameter changed by `load_change`.
-  static double incremental_compliance(const StepResult &result, double load_change);
+  static double incremental_compliance(const SolveResult &result, double load_change);
   /// The compliance relative to `reference`; the first call (reference <= 0) makes `compliance`
   /// the reference.
   static double ratio(double compliance, double &reference);
@@ -97,6 +97,6 @@ std::string describe(const StopDecision &decision);
 /// The failure reason of a converged step rejected because its compliance diverged.
 std::string describe_compliance_divergence(double ratio);
 /// A solve whose displacement increment or utilisation is not finite did not converge.
-void reject_non_finite(StepResult &result);
+void reject_non_finite(SolveResult &result);
 
 } // namespace roche::solver

@@ -118,12 +118,12 @@ void FreeBodyProblem::save_checkpoint(const std::filesystem::path &file,
   std::vector<std::int32_t> region(n);
   for (std::size_t q = 0; q < n; ++q) {
     const auto &pt = m.points[q];
-    put_tensors(plastic, q, pt.committed.plastic_strain);
-    put_tensors(strain, q, pt.committed_strain);
-    put_tensors(stress, q, pt.committed_stress);
-    accumulated[q] = pt.committed.accumulated_plastic_strain;
-    utilisation[q] = pt.committed_utilisation;
-    region[q] = static_cast<std::int32_t>(pt.committed_region);
+    put_tensors(plastic, q, pt.committed.history.plastic_strain);
+    put_tensors(strain, q, pt.committed.strain);
+    put_tensors(stress, q, pt.committed.stress);
+    accumulated[q] = pt.committed.history.accumulated_plastic_strain;
+    utilisation[q] = pt.committed.utilisation;
+    region[q] = static_cast<std::int32_t>(pt.committed.region);
   }
   w.put_array("plastic_strain", plastic);
   w.put_array("accumulated_plastic_strain", accumulated);
@@ -171,12 +171,12 @@ void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file,
 
   for (std::size_t q = 0; q < n; ++q) {
     auto &pt = m.points[q];
-    get_tensors(plastic, q, pt.committed.plastic_strain);
-    get_tensors(strain, q, pt.committed_strain);
-    get_tensors(stress, q, pt.committed_stress);
-    pt.committed.accumulated_plastic_strain = accumulated[q];
-    pt.committed_utilisation = utilisation[q];
-    pt.committed_region = static_cast<materials::ReturnRegion>(region[q]);
+    get_tensors(plastic, q, pt.committed.history.plastic_strain);
+    get_tensors(strain, q, pt.committed.strain);
+    get_tensors(stress, q, pt.committed.stress);
+    pt.committed.history.accumulated_plastic_strain = accumulated[q];
+    pt.committed.utilisation = utilisation[q];
+    pt.committed.region = static_cast<materials::ReturnRegion>(region[q]);
   }
   const std::array<dealii::PETScWrappers::MPI::Vector *, 4> targets = {
       &m.committed_solution, &m.previous_solution, &m.committed_load, &m.previous_load};

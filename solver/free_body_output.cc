@@ -73,15 +73,16 @@ void FreeBodyProblem::write_fields(const std::filesystem::path &directory,
         const double w = pt.JxW;
         volume += w;
         for (unsigned k = 0; k < 6; ++k) {
-          sums[k] += w * pt.stress[tensor_index[k][0]][tensor_index[k][1]];
-          sums[9 + k] += w * pt.trial.plastic_strain[tensor_index[k][0]][tensor_index[k][1]];
+          sums[k] += w * pt.trial.stress[tensor_index[k][0]][tensor_index[k][1]];
+          sums[9 + k] +=
+              w * pt.trial.history.plastic_strain[tensor_index[k][0]][tensor_index[k][1]];
         }
-        sums[6] += w * dealii::trace(pt.stress);
-        const auto s = dealii::deviator(pt.stress);
+        sums[6] += w * dealii::trace(pt.trial.stress);
+        const auto s = dealii::deviator(pt.trial.stress);
         sums[7] += w * std::sqrt(0.5 * (s * s));
-        sums[8] += w * pt.utilisation;
-        sums[15] += w * pt.trial.accumulated_plastic_strain;
-        sums[16] += w * (pt.region != materials::ReturnRegion::elastic ? 1.0 : 0.0);
+        sums[8] += w * pt.trial.utilisation;
+        sums[15] += w * pt.trial.history.accumulated_plastic_strain;
+        sums[16] += w * (pt.trial.region != materials::ReturnRegion::elastic ? 1.0 : 0.0);
         for (unsigned d = 0; d < 3; ++d)
           sums[17 + d] += w * pt.body_force[d];
       }

@@ -37,7 +37,7 @@ LoadRampResult ramp_load(EquilibriumProblem &problem, const LoadRampSettings &se
     }
     const double next = std::min(settings.target, ramp.load_factor + ramp.increment);
     ++ramp.attempts;
-    const StepResult result = solve(next);
+    const SolveResult result = solve(next);
     if (result.converged) {
       problem.commit();
       ramp.load_factor = next;

@@ -42,9 +42,9 @@ struct LoadRampResult {
 };
 
 /// Solves at one load factor (the orbital distance fixed by the caller).
-using RampSolve = std::function<StepResult(double load_factor)>;
+using RampSolve = std::function<SolveResult(double load_factor)>;
 /// Called after every attempt, once it is committed (converged) or rolled back.
-using RampReport = std::function<void(double load_factor, const StepResult &result)>;
+using RampReport = std::function<void(double load_factor, const SolveResult &result)>;
 
 /// Ramp `problem` from its committed state (at load factor 0 or `start`) with `solve`.
 LoadRampResult ramp_load(EquilibriumProblem &problem, const LoadRampSettings &settings,

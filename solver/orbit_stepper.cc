@@ -76,7 +76,7 @@ bool OrbitStepper::ramp(StepperState &state, const StepCallback &on_step) {
         record = attempt(state, "ramp", d0, load_factor);
         return record.result;
       },
-      [&](double, const StepResult &result) {
+      [&](double, const SolveResult &result) {
         record.accepted = result.converged;
         // f_p with the full load at d0 is the reference for onset.
         if (result.converged)

@@ -10,8 +10,8 @@ using namespace roche::solver;
 
 namespace {
 
-StepResult with_plastic_fraction(double fp) {
-  StepResult r;
+SolveResult with_plastic_fraction(double fp) {
+  SolveResult r;
   r.converged = true;
   r.plastic_volume_fraction = fp;
   return r;
@@ -42,7 +42,7 @@ TEST(OnsetCriterion, ExcessIsGrowthAboveTheRampValueMinusTheThreshold) {
 }
 
 TEST(ComplianceMonitor, RatioIsRelativeToTheFirstCompliance) {
-  StepResult r;
+  SolveResult r;
   r.displacement_increment_norm = 6.0;
   EXPECT_DOUBLE_EQ(ComplianceMonitor::incremental_compliance(r, 2.0), 3.0);
   double reference = 0;
@@ -139,14 +139,14 @@ TEST(StopDecision, DescriptionsAreTheSummaryTexts) {
 }
 
 TEST(FailureCriteria, NonFiniteSolutionsDidNotConverge) {
-  StepResult r = with_plastic_fraction(0.1);
+  SolveResult r = with_plastic_fraction(0.1);
   reject_non_finite(r);
   EXPECT_TRUE(r.converged);
   r.displacement_increment_norm = std::numeric_limits<double>::quiet_NaN();
   reject_non_finite(r);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.failure_reason, "non-finite solution");
-  StepResult s = with_plastic_fraction(0.1);
+  SolveResult s = with_plastic_fraction(0.1);
   s.max_utilisation = std::numeric_limits<double>::infinity();
   reject_non_finite(s);
   EXPECT_FALSE(s.converged);

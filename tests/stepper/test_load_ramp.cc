@@ -17,12 +17,12 @@ public:
   explicit LimitLoadProblem(double limit)
       : limit(limit) {}
 
-  StepResult solve_at(double, double load_factor) override {
+  SolveResult solve_at(double, double load_factor) override {
     EXPECT_FALSE(pending) << "solve before commit/rollback of the previous one";
     pending = true;
     trial = load_factor;
     attempts.push_back(load_factor);
-    StepResult r;
+    SolveResult r;
     r.converged = load_factor <= limit;
     r.failure_reason = r.converged ? "" : "above the limit load";
     return r;
@@ -57,7 +57,7 @@ TEST(LoadRamp, ReachesTheFullLoadInEqualIncrements) {
   LimitLoadProblem problem(std::numeric_limits<double>::infinity());
   unsigned reports = 0;
   const auto ramp = ramp_load(problem, 1e7, LoadRampSettings::to_full_load(5),
-                              [&](double f, const StepResult &r) {
+                              [&](double f, const SolveResult &r) {
                                 EXPECT_TRUE(r.converged);
                                 EXPECT_EQ(f, problem.committed); // reported after the commit
                                 ++reports;
@@ -77,7 +77,7 @@ TEST(LoadRamp, HalvesTheIncrementAboveTheLimitAndGivesUpAfterSixHalvings) {
   // within that increment of the limit 0.73 and below it.
   LimitLoadProblem problem(0.73);
   const auto ramp =
-      ramp_load(problem, 1e7, LoadRampSettings::to_full_load(5), [](double, const StepResult &) {});
+      ramp_load(problem, 1e7, LoadRampSettings::to_full_load(5), [](double, const SolveResult &) {});
   EXPECT_FALSE(ramp.reached());
   EXPECT_EQ(ramp.end, RampEnd::increment_exhausted);
   EXPECT_EQ(problem.rollbacks, 7u);
@@ -105,7 +105,7 @@ TEST(LoadRamp, LimitLoadSearchBracketsTheLimitToTheMinimumIncrement) {
     search.increment = 0.2;
     search.target = std::numeric_limits<double>::infinity();
     search.min_increment = 0.004;
-    const auto ramp = ramp_load(problem, 0, search, [](double, const StepResult &) {});
+    const auto ramp = ramp_load(problem, 0, search, [](double, const SolveResult &) {});
     EXPECT_EQ(ramp.end, RampEnd::increment_exhausted);
     EXPECT_LE(ramp.increment, 0.004);
     EXPECT_LE(ramp.load_factor, limit);
@@ -119,7 +119,7 @@ TEST(LoadRamp, StopsAfterTheMaximumNumberOfAttempts) {
   LimitLoadProblem problem(0.5);
   LoadRampSettings s = LoadRampSettings::to_full_load(10);
   s.max_attempts = 3;
-  const auto ramp = ramp_load(problem, 0, s, [](double, const StepResult &) {});
+  const auto ramp = ramp_load(problem, 0, s, [](double, const SolveResult &) {});
   EXPECT_EQ(ramp.end, RampEnd::attempts_exhausted);
   EXPECT_EQ(ramp.attempts, 3u);
   EXPECT_NEAR(ramp.load_factor, 0.3, 1e-12);
