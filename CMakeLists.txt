@@ -60,7 +60,7 @@ enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Modules in dependency order (design.md §12). Each holds one library target roche_<module>.
+# Modules in dependency order (docs/developing.md#dependency-direction). Each holds one library target roche_<module>.
 foreach(_module base analytic materials mesh loads solver dem)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${_module}/CMakeLists.txt)
     add_subdirectory(${_module})

@@ -9,7 +9,7 @@ inline constexpr double G = 6.67430e-11;
 
 inline constexpr double pi = 3.14159265358979323846;
 
-/// Mars GM [m^3 s^-2], Konopliv et al. (2016), as listed in design.md §8.
+/// Mars GM [m^3 s^-2], Konopliv et al. (2016).
 inline constexpr double mars_GM = 4.282837e13;
 /// Mars mean (volumetric) radius [m], Seidelmann et al. (2007).
 inline constexpr double mars_mean_radius = 3389.5e3;

@@ -1,4 +1,4 @@
-# roche_dem: soft-sphere DEM cross-check (design.md §7). Independent of the FEM and its
+# roche_dem: soft-sphere DEM cross-check (docs/theory.md#dem). Independent of the FEM and its
 # materials; uses mesh/ (the body's surface, for carving) only. Only dem_parameters.cc sees
 # deal.II (the ParameterHandler of the `DEM` case section).
 add_library(roche_dem STATIC

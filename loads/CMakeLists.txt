@@ -1,6 +1,6 @@
 # roche_loads: self-gravity (ellipsoid closed form, exact polyhedron, layered sums), point-mass
 # tide and synchronous rotation, self-equilibration of discretised loads, the Loads section and
-# the rigid-body surface stripping analysis (design.md §3, §6).
+# the rigid-body surface stripping analysis (docs/theory.md#loads, #d-lift).
 add_library(roche_loads STATIC
   primary_parameters.cc
   ellipsoid_gravity.cc

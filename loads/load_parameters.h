@@ -1,5 +1,5 @@
 #pragma once
-// The `Loads` section: which body-force models a case uses (design.md §3), and the factories
+// The `Loads` section: which body-force models a case uses (docs/theory.md#loads), and the factories
 // that build them for the case's shape.
 #include "loads/body_force.h"
 #include "loads/layered_density.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Matching of the Drucker-Prager cone f = sqrt(J2) + s I1 - k (tension positive) to a
-// Mohr-Coulomb material of cohesion C and friction angle phi (design.md §4).
+// Mohr-Coulomb material of cohesion C and friction angle phi (docs/theory.md#dp-matching).
 #include <string>
 
 namespace roche::materials {

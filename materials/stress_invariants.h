@@ -1,5 +1,5 @@
 #pragma once
-// Stress invariants and the Drucker-Prager yield measures (tension positive; design.md §2, §4).
+// Stress invariants and the Drucker-Prager yield measures (tension positive; docs/theory.md#units, #utilisation).
 #include "materials/stress_update.h"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 // Tetrahedral meshing of a body with gmsh: the closed surface is split into disc-like patches,
 // gmsh parametrises each patch (createTopology + createGeometry), remeshes the surface to the
-// target size and fills the volume (design.md §11).
+// target size and fills the volume (docs/mesh.md#gmsh-facts).
 #include "mesh/body_shape.h"
 #include "mesh/mesh_parameters.h"
 #include "mesh/tet_mesh.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The shape part of the `Body` section: where the body's surface comes from and how it is
-// oriented in the body frame (design.md §2).
+// oriented in the body frame (docs/theory.md#body-frame).
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>

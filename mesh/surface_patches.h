@@ -1,6 +1,6 @@
 #pragma once
 // Splitting a closed genus-0 triangulation into patches that are topological discs, so that gmsh
-// can parametrise each one (it cannot parametrise a whole closed surface: design.md §11).
+// can parametrise each one (it cannot parametrise a whole closed surface: docs/mesh.md#gmsh-facts).
 #include "mesh/triangle_surface.h"
 
 #include <vector>

@@ -7,6 +7,7 @@ add_library(roche_solver STATIC
   solver_parameters.cc
   rigid_body_modes.cc
   linear_solver.cc
+  linear_solver_direct.cc
   discrete_body.cc
   free_body_setup.cc
   self_gravity_cache.cc

@@ -1,4 +1,4 @@
-// Benchmark of the free-body solver on the elastic Phobos problem (design.md §11, issue 6):
+// Benchmark of the free-body solver on the elastic Phobos problem (docs/solver.md#benchmarks, issue 6):
 // self-gravity + tide + rotation at the present orbit, linear elastic, at several mesh sizes and
 // both element degrees. Reports DOFs, setup / assembly / solve wall times, linear iterations and
 // peak memory. Run it under mpirun for several processes:

@@ -1,4 +1,4 @@
-// Material-point paths against closed-form limit states (design.md §9): triaxial compression and
+// Material-point paths against closed-form limit states (docs/verification.md#targets): triaxial compression and
 // extension for every matching, the plane-strain matching, hydrostatic tension to the apex, the
 // tension cut-off and cohesion softening. Derivations in docs/materials.md.
 #include "material_test_support.h"
@@ -73,7 +73,7 @@ TEST(TriaxialPaths, LimitDeviatorMatchesClosedFormForEveryMatching) {
             worst = std::max({worst, std::abs(gc - Dc) / Dc, std::abs(ge - De) / De});
             if (matching == ConeMatching::outer) {
               EXPECT_NEAR(gc, mc_compression(C, phi, p0), 1e-10 * gc);
-              // The outer cone overstates the extension strength (design.md §4).
+              // The outer cone overstates the extension strength (docs/theory.md#dp-matching).
               EXPECT_GT(ge, mc_extension(C, phi, p0) * (1 + 1e-3));
             }
             if (matching == ConeMatching::inner) {

@@ -20,21 +20,28 @@ namespace {
 
 constexpr double a = 1, b = 2, C = 1e5, phi = 30 * M_PI / 180;
 
-std::unique_ptr<FreeBodyProblem> coarse_shell(const SolverParameters &prm = {}) {
-  dealii::Triangulation<3> mesh;
-  test::make_shell(mesh, a, b, 0);
+/// The shell's Drucker-Prager material (cohesion C, associated, friction angle phi).
+std::shared_ptr<const materials::StressUpdate> shell_material() {
   materials::MaterialParameters m;
   m.youngs_modulus = 1e8;
   m.poisson_ratio = 0.3;
   m.cohesion = C;
   m.friction_angle = m.dilatancy_angle = phi;
+  return materials::make_stress_update(m);
+}
+
+/// The hollow sphere under the Mohr-Coulomb limit pressure on its inner face.
+std::unique_ptr<FreeBodyProblem>
+coarse_shell(const SolverParameters &prm = {},
+             std::shared_ptr<const materials::StressUpdate> material = shell_material()) {
+  dealii::Triangulation<3> mesh;
+  test::make_shell(mesh, a, b, 0);
   const double p = test::mohr_coulomb_sphere_limit_pressure(a, b, C, phi);
   BodyLoads loads;
   loads.density = 1000;
   loads.tractions.push_back(
       {0, [p](const dealii::Point<3> &, const dealii::Tensor<1, 3> &n) { return -p * n; }});
-  return std::make_unique<FreeBodyProblem>(MPI_COMM_WORLD, mesh, prm,
-                                           materials::make_stress_update(m), loads,
+  return std::make_unique<FreeBodyProblem>(MPI_COMM_WORLD, mesh, prm, std::move(material), loads,
                                            test::shell_projection(a, b));
 }
 
@@ -99,23 +106,12 @@ private:
 // once at the start and once per Newton iteration, and assembles a new (plastic) tangent in
 // every iteration; the tangent reuses the return map of the residual at the same displacement.
 TEST(SolverInterface, OneReturnMapPerPointPerNewtonIteration) {
-  dealii::Triangulation<3> mesh;
-  test::make_shell(mesh, a, b, 0);
-  materials::MaterialParameters m;
-  m.youngs_modulus = 1e8;
-  m.poisson_ratio = 0.3;
-  m.cohesion = C;
-  m.friction_angle = m.dilatancy_angle = phi;
-  const double p = test::mohr_coulomb_sphere_limit_pressure(a, b, C, phi);
-  BodyLoads loads;
-  loads.density = 1000;
-  loads.tractions.push_back(
-      {0, [p](const dealii::Point<3> &, const dealii::Tensor<1, 3> &n) { return -p * n; }});
   SolverParameters prm;
   prm.line_search = false;
   prm.secant_predictor = false;
-  auto material = std::make_shared<CountingStressUpdate>(materials::make_stress_update(m));
-  FreeBodyProblem problem(MPI_COMM_WORLD, mesh, prm, material, loads, test::shell_projection(a, b));
+  auto material = std::make_shared<CountingStressUpdate>(shell_material());
+  auto shell = coarse_shell(prm, material);
+  FreeBodyProblem &problem = *shell;
   material->calls = 0;
   const SolveResult r = problem.solve(0, 0.7);
   ASSERT_TRUE(r.converged) << r.failure_reason;

@@ -40,8 +40,8 @@ public:
     ++rollbacks;
   }
   void write_fields(const std::filesystem::path &, const std::string &) const override {}
-  void save_checkpoint(const std::filesystem::path &) const override {}
-  void load_checkpoint(const std::filesystem::path &) override {}
+  void save_checkpoint(const std::filesystem::path &, const CheckpointStamp &) const override {}
+  void load_checkpoint(const std::filesystem::path &, const CheckpointStamp &) override {}
   std::string describe() const override { return "limit-load mock"; }
 
   double limit;
@@ -76,8 +76,8 @@ TEST(LoadRamp, HalvesTheIncrementAboveTheLimitAndGivesUpAfterSixHalvings) {
   // gives up at the 7th failure, when it would fall below 0.2 / 64. The committed load is then
   // within that increment of the limit 0.73 and below it.
   LimitLoadProblem problem(0.73);
-  const auto ramp =
-      ramp_load(problem, 1e7, LoadRampSettings::to_full_load(5), [](double, const SolveResult &) {});
+  const auto ramp = ramp_load(problem, 1e7, LoadRampSettings::to_full_load(5),
+                              [](double, const SolveResult &) {});
   EXPECT_FALSE(ramp.reached());
   EXPECT_EQ(ramp.end, RampEnd::increment_exhausted);
   EXPECT_EQ(problem.rollbacks, 7u);
