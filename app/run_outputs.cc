@@ -41,9 +41,9 @@ void StepsLog::add(const solver::StepRecord &r, double R) {
                 r.index, r.phase.c_str(), s.converged ? 1 : 0, r.accepted ? 1 : 0, r.distance / R,
                 r.distance, r.load_factor, s.newton_iterations, s.linear_iterations,
                 s.final_residual, s.plastic_volume_fraction, s.max_utilisation, s.mean_utilisation,
-                s.max_displacement, s.max_plastic_strain_increment, s.max_accumulated_plastic_strain,
-                r.compliance_ratio, s.predictor_factor, s.assembly_time, s.solve_time,
-                r.wall_seconds, failure.c_str());
+                s.max_displacement, s.max_plastic_strain_increment,
+                s.max_accumulated_plastic_strain, r.compliance_ratio, s.predictor_factor,
+                s.assembly_time, s.solve_time, r.wall_seconds, failure.c_str());
   out << line;
   out.flush();
 }

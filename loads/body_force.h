@@ -1,8 +1,8 @@
 #pragma once
-// Body-force interfaces (docs/theory.md#body-force), per unit mass, body frame, SI. Two interfaces because the
-// two parts differ in their dependence on the orbital distance: SelfGravity (independent of d,
-// evaluated once per mesh) and OrbitalField (tide + rotation at distance d). Both are batched:
-// evaluate many points per call so the sums can be vectorised and threaded.
+// Body-force interfaces (docs/theory.md#body-force), per unit mass, body frame, SI. Two interfaces
+// because the two parts differ in their dependence on the orbital distance: SelfGravity
+// (independent of d, evaluated once per mesh) and OrbitalField (tide + rotation at distance d).
+// Both are batched: evaluate many points per call so the sums can be vectorised and threaded.
 #include <Eigen/Core>
 
 #include <memory>

@@ -1,6 +1,7 @@
 #pragma once
 // Self-equilibration of a discretised body-force load on a free body ("inertia relief",
-// docs/theory.md#inertia-relief). With point weights w_i (mass per point, e.g. rho * JxW) and accelerations a_i:
+// docs/theory.md#inertia-relief). With point weights w_i (mass per point, e.g. rho * JxW) and
+// accelerations a_i:
 //   F = sum w_i a_i,  T = sum w_i (x_i - c) x a_i   (c = sum w_i x_i / M, M = sum w_i).
 // Removing the rigid-body acceleration field a_0 + alpha x (x - c), with a_0 = F / M and
 // alpha = J^-1 T (J = sum w_i (|r_i|^2 1 - r_i r_i^T), the inertia tensor of the points about c),

@@ -1,7 +1,7 @@
 #pragma once
-// Density of a layered body at a point (docs/loads.md#layered-bodies): the outer density everywhere in the
-// body, replaced inside each nested region (a core) by that region's density. The regions are
-// the same as those of LayeredGravity (loads/layered_gravity.h), so the finite-element solve
+// Density of a layered body at a point (docs/loads.md#layered-bodies): the outer density everywhere
+// in the body, replaced inside each nested region (a core) by that region's density. The regions
+// are the same as those of LayeredGravity (loads/layered_gravity.h), so the finite-element solve
 // weights its body force, mass and inertia with the density the self-gravity was computed for.
 //
 // Point-in-region tests: an axis-aligned ellipsoid in closed form, a closed triangulated

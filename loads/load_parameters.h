@@ -1,6 +1,6 @@
 #pragma once
-// The `Loads` section: which body-force models a case uses (docs/theory.md#loads), and the factories
-// that build them for the case's shape.
+// The `Loads` section: which body-force models a case uses (docs/theory.md#loads), and the
+// factories that build them for the case's shape.
 #include "loads/body_force.h"
 #include "loads/layered_density.h"
 #include "loads/point_mass_tide.h"

@@ -1,6 +1,6 @@
 #pragma once
-// Rigid-body surface stripping analysis (docs/theory.md#d-lift, issue 4): on every facet of the body's
-// surface, at orbital distance d, the net acceleration in the co-rotating body frame
+// Rigid-body surface stripping analysis (docs/theory.md#d-lift, issue 4): on every facet of the
+// body's surface, at orbital distance d, the net acceleration in the co-rotating body frame
 //   a(x; d) = g_self(x) + g_tide(x; d) + w^2 (x, y, 0)
 // at the facet centroid, its outward normal component a.n, and the slope: the angle between a
 // and the inward normal -n (0 on level ground, 90 deg where a is tangential, > 90 deg where a

@@ -1,7 +1,7 @@
 #pragma once
 // Elastic-perfectly plastic Drucker-Prager material with closed-form return mapping
-// (docs/theory.md#material, docs/materials.md). Yield function f = sqrt(J2) + s I1 - k, flow potential
-// g = sqrt(J2) + b I1 (b = s: associated; b < s: non-associated), tension positive.
+// (docs/theory.md#material, docs/materials.md). Yield function f = sqrt(J2) + s I1 - k, flow
+// potential g = sqrt(J2) + b I1 (b = s: associated; b < s: non-associated), tension positive.
 // Regions: elastic, cone, apex (stress k/(3s) I), and with the optional tension cut-off
 // (mean stress I1/3 <= T) the cut-off plane and its corner with the cone (reported as
 // tension_cutoff). Optional linear cohesion softening with the accumulated plastic strain.

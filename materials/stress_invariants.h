@@ -1,5 +1,6 @@
 #pragma once
-// Stress invariants and the Drucker-Prager yield measures (tension positive; docs/theory.md#units, #utilisation).
+// Stress invariants and the Drucker-Prager yield measures (tension positive; docs/theory.md#units,
+// #utilisation).
 #include "materials/stress_update.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
-// The constitutive contract (docs/theory.md#return-map; step-42's constitutive-law class, MOOSE's stress
-// update): total strain + old state at a material point -> stress, consistent tangent, new
+// The constitutive contract (docs/theory.md#return-map; step-42's constitutive-law class, MOOSE's
+// stress update): total strain + old state at a material point -> stress, consistent tangent, new
 // state, diagnostics. Finite-element assembly sees only this interface.
 #include <deal.II/base/symmetric_tensor.h>
 

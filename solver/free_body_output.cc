@@ -1,6 +1,7 @@
 // Field output of FreeBodyProblem (its own translation unit: DataOut is heavy to compile).
 // HDF5 + XDMF with patches of degree 1 (degree-2 simplex patches corrupt the heap in the
-// HDF5 writer of deal.II 9.4, docs/developing.md#debian-stack); VTU with degree-2 patches on request.
+// HDF5 writer of deal.II 9.4, docs/developing.md#debian-stack); VTU with degree-2 patches on
+// request.
 #include "solver/free_body_problem.h"
 
 #include "solver/free_body_problem_impl.h"

@@ -1,5 +1,6 @@
 #pragma once
-// The `Orbit` section: where the run starts and ends, and how it steps inward (docs/theory.md#load-path).
+// The `Orbit` section: where the run starts and ends, and how it steps inward
+// (docs/theory.md#load-path).
 #include <deal.II/base/parameter_handler.h>
 
 namespace roche::solver {

@@ -1,8 +1,9 @@
 #pragma once
 // The six rigid-body modes of a free body (three translations, three rotations) as PETSc
-// vectors on the displacement DoFs (docs/theory.md#rigid-modes, docs/solver.md#null-space). They span the null space of the
-// stiffness of an unsupported body: the linear solvers get them as null space (projected out
-// of right-hand side and iterates) and as AMG near-null space; never are nodes pinned.
+// vectors on the displacement DoFs (docs/theory.md#rigid-modes, docs/solver.md#null-space). They
+// span the null space of the stiffness of an unsupported body: the linear solvers get them as null
+// space (projected out of right-hand side and iterates) and as AMG near-null space; never are nodes
+// pinned.
 #include <petscmat.h>
 #include <petscvec.h>
 

@@ -1,7 +1,7 @@
-// Benchmark of the free-body solver on the elastic Phobos problem (docs/solver.md#benchmarks, issue 6):
-// self-gravity + tide + rotation at the present orbit, linear elastic, at several mesh sizes and
-// both element degrees. Reports DOFs, setup / assembly / solve wall times, linear iterations and
-// peak memory. Run it under mpirun for several processes:
+// Benchmark of the free-body solver on the elastic Phobos problem (docs/solver.md#benchmarks, issue
+// 6): self-gravity + tide + rotation at the present orbit, linear elastic, at several mesh sizes
+// and both element degrees. Reports DOFs, setup / assembly / solve wall times, linear iterations
+// and peak memory. Run it under mpirun for several processes:
 //   mpirun -np 2 bench_free_body --shape phobos --sizes 2,1.4,1 --degrees 1,2
 // Shapes: phobos (Stellarium shape model, polyhedral gravity, gmsh), deeve (gmsh ellipsoid,
 // closed-form gravity) or ball-deeve (deal.II's generator, no gmsh; --levels).

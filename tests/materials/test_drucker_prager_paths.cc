@@ -1,6 +1,6 @@
-// Material-point paths against closed-form limit states (docs/verification.md#targets): triaxial compression and
-// extension for every matching, the plane-strain matching, hydrostatic tension to the apex, the
-// tension cut-off and cohesion softening. Derivations in docs/materials.md.
+// Material-point paths against closed-form limit states (docs/verification.md#targets): triaxial
+// compression and extension for every matching, the plane-strain matching, hydrostatic tension to
+// the apex, the tension cut-off and cohesion softening. Derivations in docs/materials.md.
 #include "material_test_support.h"
 
 #include <gtest/gtest.h>

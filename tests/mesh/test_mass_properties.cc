@@ -222,7 +222,8 @@ TEST(AnalyticShapes, ClosestPointOnEllipsoid) {
 TEST(Phobos, VolumeDeeveAndBodyFrame) {
   ShapeParameters p; // defaults: the stellarium Phobos model, km
   const BodyShape shape = load_body_shape(p);
-  // docs/theory.md#data-and-constants: volume ~5750 km^3; DEEVE (12.95, 11.30, 9.16) km (Ernst et al. 2023).
+  // docs/theory.md#data-and-constants: volume ~5750 km^3; DEEVE (12.95, 11.30, 9.16) km (Ernst et
+  // al. 2023).
   EXPECT_NEAR(shape.volume() / 5750e9, 1.0, 0.01);
   const auto deeve = shape.deeve();
   const double published[3] = {12.95e3, 11.30e3, 9.16e3};
