@@ -46,8 +46,7 @@ LoadRampOutcome ramp_load(solver::FreeBodyProblem &problem, double d, double d_R
   solver::SolveResult last_failed;
   const solver::LoadRampResult result = solver::ramp_load(
       problem, d, solver::LoadRampSettings::to_full_load(increments),
-      [&](double next, const solver::SolveResult &) {
-        const solver::SolveResult &r = problem.last_solve();
+      [&](double next, const solver::SolveResult &r) {
         if (root) {
           std::ostringstream line;
           line << "  load " << next << ": " << (r.converged ? "converged" : "FAILED") << " in "

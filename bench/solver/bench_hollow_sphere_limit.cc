@@ -76,8 +76,7 @@ int main(int argc, char **argv) {
         search.min_increment = 0.002;
         unsigned newton = 0;
         const auto ramp = solver::ramp_load(
-            problem, 0, search, [&](double load_factor, const solver::SolveResult &) {
-              const solver::SolveResult &r = problem.last_solve();
+            problem, 0, search, [&](double load_factor, const solver::SolveResult &r) {
               newton += r.newton_iterations;
               if (!verbose || !root)
                 return;

@@ -103,8 +103,7 @@ TEST(HollowSphere, LimitPressureMatchesMohrCoulomb) {
   std::cout << "hollow sphere, P2, " << problem.info().n_dofs << " DOFs, p_MC = " << p_limit
             << " Pa\n";
   const LoadRampResult ramp =
-      ramp_load(problem, 0, search, [&](double load_factor, const SolveResult &) {
-        const SolveResult &r = problem.last_solve();
+      ramp_load(problem, 0, search, [&](double load_factor, const SolveResult &r) {
         std::cout << "  p/p_MC = " << std::setw(8) << load_factor
                   << (r.converged ? "  ok " : "  failed") << "  Newton " << r.newton_iterations
                   << "  f_p " << r.plastic_volume_fraction << "  max |u| " << r.max_displacement
