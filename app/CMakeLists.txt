@@ -9,6 +9,7 @@ add_library(roche_app STATIC
   case_parameters.cc
   case_setup.cc
   case_system.cc
+  coarse_mesh_run.cc
   command.cc
   finite_element_model.cc
   json.cc
@@ -43,6 +44,7 @@ add_library(roche_app STATIC
   commands/sweep_command.cc
   summaries/critical_cohesion_summary.cc
   summaries/dem_summary.cc
+  summaries/error_estimate.cc
   summaries/run_outcome.cc
   summaries/run_summary.cc
   summaries/solve_summary.cc

@@ -78,7 +78,8 @@ std::string format(double value, int precision = 3) {
 }
 
 double bias_of(double factor) {
-  if (factor >= loss_of_equilibrium_factor)
+  // 0 switches the criterion off (collapse where equilibrium is lost): no bias.
+  if (factor <= 0 || factor >= loss_of_equilibrium_factor)
     return 0;
   // The bias falls as the factor grows: use the largest tabulated factor not above this one
   // (an upper bound); below the table the bias is unknown, i.e. treated as too large.
@@ -126,12 +127,20 @@ void AccuracyParameters::declare_parameters(dealii::ParameterHandler &prm) {
       "parameters, and report the choice. A shape file gets P2 (the degree the real-shape "
       "error was measured with). d_onset converges more slowly than d_collapse "
       "(docs/performance.md section 3). A tolerance the model cannot reach is an error.");
+  prm.declare_entry(
+      "Error estimate", "none", dealii::Patterns::Selection("none|two-mesh"),
+      "How 'roche run' estimates the error of its distances (d_onset_error_RM, "
+      "d_yield_error_RM, d_collapse_error_RM in summary.json; docs/run.md#error-bars): 'none' "
+      "gives the half-width of each located bracket only (the stepping error, not the mesh "
+      "error); 'two-mesh' repeats the run on a mesh sqrt(2) times coarser (about half the cost "
+      "again) and adds the Richardson estimate of the discretisation error from the two runs.");
   prm.leave_subsection();
 }
 
 void AccuracyParameters::parse_parameters(dealii::ParameterHandler &prm) {
   prm.enter_subsection("Accuracy");
   const double percent = prm.get_double("Distance tolerance (%)");
+  two_mesh_error_estimate = prm.get("Error estimate") == "two-mesh";
   prm.leave_subsection();
   if (!(percent >= 0) || !std::isfinite(percent))
     throw InputError(parameter_name + " must be >= 0 (0 = off), not " + format(percent));

@@ -22,6 +22,9 @@ struct AccuracyParameters {
   /// Target relative error of the collapse distance [-] (the file gives it in %); 0 = off: the
   /// Mesh and Solver sections are used as given.
   double distance_tolerance = 0;
+  /// Accuracy/Error estimate = two-mesh: `roche run` repeats the run on a mesh sqrt(2) coarser
+  /// and reports d_*_error_RM from the difference (app/summaries/error_estimate.h).
+  bool two_mesh_error_estimate = false;
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   /// Throws InputError naming the parameter for a negative tolerance.

@@ -27,6 +27,8 @@ FiniteElementSettings resolve_finite_element_settings(const CaseSetup &setup) {
   settings.mesh = setup.mesh;
   settings.solver = setup.solver;
   settings.orbit = setup.orbit;
+  // The problem measures yield below the skin in every solve; the stepper decides with it.
+  settings.solver.onset_skin_depth = 1e3 * setup.orbit.onset_skin_depth;
   settings.resolution = apply_accuracy_target(setup.accuracy, setup.system.shape, settings.mesh,
                                               settings.solver, settings.orbit);
   return settings;

@@ -22,7 +22,8 @@ StepsLog::StepsLog(const std::filesystem::path &file, bool append, bool write)
            "iterations,"
            "final_residual,plastic_volume_fraction,max_utilisation,mean_utilisation,"
            "max_displacement_m,plastic_strain_increment,max_accumulated_plastic_strain,"
-           "compliance_ratio,predictor,assembly_s,linear_solve_s,wall_s,failure\n";
+           "compliance_ratio,predictor,assembly_s,linear_solve_s,wall_s,plastic_zone_depth_km,"
+           "max_utilisation_below_skin,plastic_volume_fraction_below_skin,failure\n";
   out.flush();
 }
 
@@ -34,16 +35,17 @@ void StepsLog::add(const solver::StepRecord &r, double R) {
   for (char &c : failure)
     if (c == ',' || c == '\n')
       c = ';';
-  char line[640];
-  std::snprintf(line, sizeof line,
-                "%u,%s,%d,%d,%.8f,%.3f,%.6f,%u,%u,%.3e,%.6f,%.6f,%.6f,%.6e,%.6e,%.6e,%.4f,%.4f,%."
-                "3f,%.3f,%.3f,%s\n",
-                r.index, r.phase.c_str(), s.converged ? 1 : 0, r.accepted ? 1 : 0, r.distance / R,
-                r.distance, r.load_factor, s.newton_iterations, s.linear_iterations,
-                s.final_residual, s.plastic_volume_fraction, s.max_utilisation, s.mean_utilisation,
-                s.max_displacement, s.max_plastic_strain_increment,
-                s.max_accumulated_plastic_strain, r.compliance_ratio, s.predictor_factor,
-                s.assembly_time, s.solve_time, r.wall_seconds, failure.c_str());
+  char line[768];
+  std::snprintf(
+      line, sizeof line,
+      "%u,%s,%d,%d,%.8f,%.3f,%.6f,%u,%u,%.3e,%.6f,%.6f,%.6f,%.6e,%.6e,%.6e,%.4f,%.4f,%."
+      "3f,%.3f,%.3f,%.4f,%.6f,%.6f,%s\n",
+      r.index, r.phase.c_str(), s.converged ? 1 : 0, r.accepted ? 1 : 0, r.distance / R, r.distance,
+      r.load_factor, s.newton_iterations, s.linear_iterations, s.final_residual,
+      s.plastic_volume_fraction, s.max_utilisation, s.mean_utilisation, s.max_displacement,
+      s.max_plastic_strain_increment, s.max_accumulated_plastic_strain, r.compliance_ratio,
+      s.predictor_factor, s.assembly_time, s.solve_time, r.wall_seconds, s.plastic_zone_depth / 1e3,
+      s.max_utilisation_below_skin, s.plastic_volume_fraction_below_skin, failure.c_str());
   out << line;
   out.flush();
 }

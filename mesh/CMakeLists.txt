@@ -1,11 +1,12 @@
 # roche_mesh: shape readers and validation, exact mass properties, the body frame, gmsh
 # tetrahedral meshing, mesh quality and geometry accuracy, the deal.II triangulation.
 # Only dealii_triangulation.cc includes deal.II grid headers (compile time); shape_parameters.cc and
-# mesh_parameters.cc need the ParameterHandler. Only surface_checks.cc includes CGAL (header-only,
-# slow to compile): it is an object library of its own, so CGAL's compile flags (-frounding-math)
-# apply to it alone; roche_mesh takes its object code and CGAL's link libraries (GMP, MPFR).
+# mesh_parameters.cc need the ParameterHandler. Only surface_checks.cc and surface_distance.cc
+# include CGAL (header-only, slow to compile): they are an object library of their own, so CGAL's
+# compile flags (-frounding-math) apply to them alone; roche_mesh takes their object code and CGAL's link libraries
+# (GMP, MPFR).
 find_package(CGAL 5.5 REQUIRED)
-add_library(roche_mesh_cgal OBJECT surface_checks.cc)
+add_library(roche_mesh_cgal OBJECT surface_checks.cc surface_distance.cc)
 target_link_libraries(roche_mesh_cgal PRIVATE CGAL::CGAL roche_base Eigen3::Eigen)
 # deal.II's flags set the optimisation of the other targets; this one has none of deal.II.
 target_compile_options(roche_mesh_cgal PRIVATE -O2 -Wall -Wextra)

@@ -1,5 +1,8 @@
 #include "solver/failure_criteria.h"
 
+#include "base/errors.h"
+
+#include <algorithm>
 #include <cmath>
 
 namespace roche::solver {
@@ -15,10 +18,25 @@ OnsetCriterion::OnsetCriterion(OnsetMeasure measure, double threshold, double va
     , threshold(threshold)
     , value_after_ramp(value_after_ramp) {}
 
+OnsetMeasure parse_onset_measure(const std::string &name) {
+  for (const auto m : {OnsetMeasure::plastic_volume_growth, OnsetMeasure::yield_below_skin})
+    if (name == to_string(m))
+      return m;
+  throw InputError("Orbit/Onset measure: '" + name +
+                   "' is not one of 'plastic volume growth', 'yield below skin'");
+}
+
 double OnsetCriterion::measure(const SolveResult &result) const {
   switch (measure_kind) {
   case OnsetMeasure::plastic_volume_growth:
     return result.plastic_volume_fraction;
+  case OnsetMeasure::yield_below_skin:
+    // Below yield: how far the most utilised point below the skin is from it (< 0); at yield:
+    // the volume fraction yielding there (> 0). Both vanish at first yield, so the measure is
+    // continuous in d and the stepper can interpolate its zero.
+    return result.plastic_volume_fraction_below_skin > 0
+               ? result.plastic_volume_fraction_below_skin
+               : std::min(result.max_utilisation_below_skin - 1, 0.0);
   }
   return result.plastic_volume_fraction;
 }
@@ -54,10 +72,25 @@ std::optional<double> ComplianceMonitor::distance_to_divergence(double previous_
   return gap;
 }
 
+std::optional<double> ComplianceMonitor::distance_to_pole(double previous_distance,
+                                                          double previous_ratio, double distance,
+                                                          double ratio) {
+  if (!(previous_ratio > 0) || !(ratio > previous_ratio) || ratio < pole_aim_ratio ||
+      !(previous_distance > distance))
+    return std::nullopt;
+  const double slope = (1 / previous_ratio - 1 / ratio) / (previous_distance - distance);
+  const double gap = (1 / ratio) / slope;
+  if (!std::isfinite(gap) || !(gap > 0))
+    return std::nullopt;
+  return gap;
+}
+
 std::string to_string(OnsetMeasure measure) {
   switch (measure) {
   case OnsetMeasure::plastic_volume_growth:
     return "plastic volume growth";
+  case OnsetMeasure::yield_below_skin:
+    return "yield below skin";
   }
   return "unknown onset measure";
 }

@@ -16,7 +16,10 @@ namespace roche::solver {
 enum class OnsetMeasure {
   plastic_volume_growth, ///< growth of the plastic volume fraction f_p above its value after the
                          ///< ramp (a cohesionless free surface is at yield from the start)
+  yield_below_skin       ///< first yield deeper than the onset skin below the surface
+                         ///< (docs/theory.md#d-yield); skin 0: classic first yield
 };
+OnsetMeasure parse_onset_measure(const std::string &name);
 
 /// Local failure onset: a converged state is past onset when its measure exceeds the value after
 /// the load ramp by more than the threshold. The excess is continuous in the orbital distance, so
@@ -31,6 +34,7 @@ public:
   double excess(double measured) const;
   double excess(const SolveResult &result) const { return excess(measure(result)); }
   bool past_onset(const SolveResult &result) const { return excess(result) > 0; }
+  OnsetMeasure kind() const { return measure_kind; }
 
 private:
   OnsetMeasure measure_kind;
@@ -50,7 +54,18 @@ public:
   /// The compliance relative to `reference`; the first call (reference <= 0) makes `compliance`
   /// the reference.
   static double ratio(double compliance, double &reference);
-  bool diverged(double ratio) const { return ratio > divergence_factor; }
+  bool diverged(double ratio) const { return enabled() && ratio > divergence_factor; }
+  /// Predicted inward distance [m] from `distance` to the pole of the compliance, where
+  /// equilibrium is lost: 1/ratio extrapolated linearly in d through the accepted steps at
+  /// `previous_distance` and `distance` to zero. None while the ratio is below
+  /// `pole_aim_ratio` (far from collapse) or not growing.
+  static std::optional<double> distance_to_pole(double previous_distance, double previous_ratio,
+                                                double distance, double ratio);
+  /// Below this compliance ratio the pole is not extrapolated (the response is not yet
+  /// dominated by the collapse mechanism).
+  static constexpr double pole_aim_ratio = 5;
+  /// False with factor 0: collapse is then the loss of equilibrium alone.
+  bool enabled() const { return divergence_factor > 0; }
   /// Predicted inward distance [m] from `distance` to where the ratio reaches the divergence
   /// factor, by extrapolating ln(ratio) linearly in d through the accepted steps at
   /// `previous_distance` and `distance` (ln(compliance) grows almost linearly near collapse).

@@ -75,6 +75,55 @@ void FreeBodyProblem::Impl::compute_statistics(SolveResult &result) {
   result.max_accumulated_plastic_strain = max[1];
   result.max_plastic_strain_increment = max[2];
   result.max_displacement = max[3];
+  compute_depth_statistics(result);
+}
+
+void FreeBodyProblem::Impl::compute_depth_statistics(SolveResult &result) const {
+  // The most utilised point below the skin ranks by its utilisation while elastic and by
+  // 1 + its plastic-strain growth once at yield (utilisation 1 there): the point that yields
+  // first, and then the one yielding most.
+  const double skin = parameters.onset_skin_depth;
+  double local_sum = 0, local_volume = 0, local_depth = 0;
+  double best = -1;
+  const QuadraturePointData *best_point = nullptr;
+  for (const auto &pt : points) {
+    local_volume += pt.JxW;
+    const bool at_yield = pt.trial.region != materials::ReturnRegion::elastic;
+    if (at_yield)
+      local_depth = std::max(local_depth, pt.depth);
+    if (pt.depth < skin)
+      continue;
+    if (at_yield)
+      local_sum += pt.JxW;
+    const double rank = at_yield ? 1 + (pt.trial.history.accumulated_plastic_strain -
+                                        pt.committed.history.accumulated_plastic_strain)
+                                 : std::min(pt.trial.utilisation, 1.0);
+    if (rank > best) {
+      best = rank;
+      best_point = &pt;
+    }
+  }
+  const double sums[2] = {local_sum, local_volume};
+  double total[2];
+  dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums, 2), comm,
+                              dealii::ArrayView<double>(total, 2));
+  result.plastic_volume_fraction_below_skin = total[1] > 0 ? total[0] / total[1] : 0;
+  result.plastic_zone_depth = dealii::Utilities::MPI::max(local_depth, comm);
+  // The best point of all ranks: its rank owner broadcasts position, depth and utilisation.
+  const auto best_of_all = dealii::Utilities::MPI::min_max_avg(best, comm);
+  const unsigned owner = best_of_all.max_index;
+  double data[5] = {0, 0, 0, 0, 0};
+  if (dealii::Utilities::MPI::this_mpi_process(comm) == owner && best_point) {
+    data[0] = best_point->x[0];
+    data[1] = best_point->x[1];
+    data[2] = best_point->x[2];
+    data[3] = best_point->depth;
+    data[4] = best_point->trial.utilisation;
+  }
+  MPI_Bcast(data, 5, MPI_DOUBLE, static_cast<int>(owner), comm);
+  result.yield_point = {data[0], data[1], data[2]};
+  result.yield_point_depth = data[3];
+  result.max_utilisation_below_skin = best_of_all.max >= 0 ? data[4] : 0;
 }
 
 } // namespace roche::solver

@@ -93,6 +93,8 @@ struct FreeBodyProblem::Impl final : NewtonSystem {
   void setup_dofs();
   /// Positions, weights and densities of the quadrature points; the discrete body.
   void setup_quadrature_points();
+  /// Depth of every quadrature point below the mesh boundary (QuadraturePointData::depth).
+  void measure_depths();
   /// Self-gravity at every quadrature point, evaluated once per mesh.
   void cache_self_gravity();
   void setup_rigid_modes();
@@ -114,6 +116,9 @@ struct FreeBodyProblem::Impl final : NewtonSystem {
   bool secant_prediction(dealii::PETScWrappers::MPI::Vector &guess, double &factor) const;
   /// Field statistics of the trial state into `result` (field_statistics.cc).
   void compute_statistics(SolveResult &result);
+  /// The part of them that depends on depth below the surface (plastic-zone depth, yield below
+  /// the onset skin and where), collective.
+  void compute_depth_statistics(SolveResult &result) const;
 };
 
 } // namespace roche::solver

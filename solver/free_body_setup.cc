@@ -1,6 +1,7 @@
 // Set-up of the free-body problem: partitioning, DoFs and node positions (isoparametric
 // geometry), quadrature points, rigid-body modes. Once per mesh.
 #include "base/errors.h"
+#include "mesh/surface_distance.h"
 #include "solver/free_body_problem_impl.h"
 
 #include <deal.II/base/mpi.h>
@@ -202,6 +203,30 @@ void FreeBodyProblem::Impl::setup_quadrature_points() {
     }
   static_cast<DiscreteBody &>(info) =
       measure_discrete_body(points, loads.density, loads.density_field, loads.mass, comm);
+  measure_depths();
+}
+
+void FreeBodyProblem::Impl::measure_depths() {
+  // The surface is the mesh boundary as straight triangles through its vertices (on the shape):
+  // a depth is off by at most the sagitta of a boundary face, h^2 / (8 R), ~50 m at 2 km on
+  // Phobos, far below any skin depth worth asking for. Every rank needs the whole surface.
+  std::vector<double> local;
+  for (const auto &cell : triangulation->active_cell_iterators())
+    if (cell->is_locally_owned())
+      for (const unsigned f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          for (unsigned v = 0; v < 3; ++v)
+            for (unsigned d = 0; d < 3; ++d)
+              local.push_back(cell->face(f)->vertex(v)[d]);
+  std::vector<std::array<double, 3>> corners;
+  for (const auto &part : dealii::Utilities::MPI::all_gather(comm, local))
+    for (std::size_t i = 0; i + 2 < part.size(); i += 3)
+      corners.push_back({part[i], part[i + 1], part[i + 2]});
+  if (corners.empty())
+    return;
+  const mesh::SurfaceDistance surface(corners);
+  for (auto &pt : points)
+    pt.depth = surface({pt.x[0], pt.x[1], pt.x[2]});
 }
 
 void FreeBodyProblem::Impl::setup_rigid_modes() {

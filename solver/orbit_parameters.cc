@@ -30,12 +30,27 @@ void OrbitParameters::declare_parameters(dealii::ParameterHandler &prm) {
                     "Growth of the plastic volume fraction f_p above its value after the ramp "
                     "that defines local failure onset d_onset [-] (a cohesionless free surface "
                     "is at yield from the start, so the first yielded point is no onset).");
+  prm.declare_entry("Onset measure", "plastic volume growth",
+                    dealii::Patterns::Selection("plastic volume growth|yield below skin"),
+                    "What the headline d_onset is (docs/theory.md#d-onset): 'plastic volume "
+                    "growth' (f_p grows by the onset threshold over its value after the ramp) or "
+                    "'yield below skin' (first yield deeper than the onset skin depth, d_yield). "
+                    "d_yield is measured and reported either way.");
+  prm.declare_entry("Onset skin depth (km)", "0", Double(0),
+                    "Depth below the surface above which yield does not count for d_yield [km]. "
+                    "0: classic first yield anywhere, the measure for a cohesive body; a "
+                    "cohesionless surface is at yield from the start, so there d_yield needs a "
+                    "skin deeper than that plastic layer (docs/theory.md#d-yield).");
   prm.declare_entry("Target plastic growth per step", "0.05", Double(0, 1),
                     "Growth of f_p per step the adaptive stepper aims at [-]: steps shrink when "
                     "the plastic zone grows faster and lengthen while it does not grow.");
-  prm.declare_entry("Compliance divergence factor", "25", Double(1),
-                    "Collapse is also declared when the incremental compliance |du|/d((R1/d)^3) "
-                    "exceeds this multiple of its value on the first inward step [-].");
+  prm.declare_entry("Compliance divergence factor", "0", Double(0),
+                    "0 (default): collapse is where equilibrium is lost (Newton finds none), "
+                    "located to the collapse tolerance with steps aimed at the pole of the "
+                    "incremental compliance |du|/d((R1/d)^3). A factor >= 1 also declares "
+                    "collapse when that compliance exceeds this multiple of its value on the "
+                    "first inward step [-]: cheaper, but it stops before equilibrium is lost "
+                    "(docs/theory.md#d-collapse).");
   prm.declare_entry("Refine onset", "true", dealii::Patterns::Bool(),
                     "Bisect the step in which f_p crosses the onset threshold down to the collapse "
                     "tolerance (trial solves from the last committed state).");
@@ -52,6 +67,8 @@ void OrbitParameters::parse_parameters(dealii::ParameterHandler &prm) {
   maximum_step = prm.get_double("Maximum step (primary radii)");
   onset_threshold = prm.get_double("Onset threshold");
   target_plastic_growth = prm.get_double("Target plastic growth per step");
+  onset_measure = parse_onset_measure(prm.get("Onset measure"));
+  onset_skin_depth = prm.get_double("Onset skin depth (km)");
   compliance_divergence = prm.get_double("Compliance divergence factor");
   refine_onset = prm.get_bool("Refine onset");
   prm.leave_subsection();
@@ -61,6 +78,8 @@ void OrbitParameters::parse_parameters(dealii::ParameterHandler &prm) {
     throw InputError("Orbit/End distance (primary radii) must be > 0 and below the start "
                      "distance (" +
                      std::to_string(start_distance) + ")");
+  if (compliance_divergence > 0 && compliance_divergence < 1)
+    throw InputError("Orbit/Compliance divergence factor must be 0 (off) or >= 1");
   if (!(step > 0))
     throw InputError("Orbit/Step (primary radii) must be > 0");
   if (!(maximum_step >= step))

@@ -1,21 +1,27 @@
 #pragma once
 // The `Orbit` section: where the run starts and ends, and how it steps inward
 // (docs/theory.md#load-path).
+#include "solver/failure_criteria.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 namespace roche::solver {
 
 struct OrbitParameters {
-  double start_distance = 2.76;        ///< d0 [primary radii]; default: Phobos today (9376 km)
-  double end_distance = 1.5;           ///< [primary radii]
-  double step = 0.02;                  ///< initial (coarse) inward step [primary radii]
-  double minimum_step = 1e-3;          ///< collapse bracket tolerance [primary radii]
-  unsigned ramp_increments = 5;        ///< load increments of the ramp at d0
-  double maximum_step = 0.1;           ///< largest inward step while elastic [primary radii]
-  double onset_threshold = 0.01;       ///< growth of the plastic volume fraction that marks onset
+  double start_distance = 2.76;  ///< d0 [primary radii]; default: Phobos today (9376 km)
+  double end_distance = 1.5;     ///< [primary radii]
+  double step = 0.02;            ///< initial (coarse) inward step [primary radii]
+  double minimum_step = 1e-3;    ///< collapse bracket tolerance [primary radii]
+  unsigned ramp_increments = 5;  ///< load increments of the ramp at d0
+  double maximum_step = 0.1;     ///< largest inward step while elastic [primary radii]
+  double onset_threshold = 0.01; ///< growth of the plastic volume fraction that marks onset
+  /// What d_onset (the headline onset) is; d_yield is always measured as well.
+  OnsetMeasure onset_measure = OnsetMeasure::plastic_volume_growth;
+  double onset_skin_depth = 0; ///< [km]: yield shallower than this does not count for d_yield
   double target_plastic_growth = 0.05; ///< plastic volume fraction growth per step to aim at
-  double compliance_divergence =
-      25;                   ///< incremental compliance / initial one that counts as collapse
+  /// Incremental compliance / initial one that counts as collapse; 0: off (collapse is the loss
+  /// of equilibrium, located with steps aimed at the compliance's pole).
+  double compliance_divergence = 0;
   bool refine_onset = true; ///< bisect the step in which onset happened
 
   static void declare_parameters(dealii::ParameterHandler &prm);

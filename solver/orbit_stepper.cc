@@ -41,8 +41,15 @@ double OrbitStepper::load_parameter(double distance) const {
 }
 
 OnsetCriterion OrbitStepper::onset_criterion(const StepperState &state) const {
+  if (parameters.onset_measure == OnsetMeasure::yield_below_skin)
+    return yield_criterion();
   return OnsetCriterion(OnsetMeasure::plastic_volume_growth, parameters.onset_threshold,
                         state.fp_after_ramp);
+}
+
+OnsetCriterion OrbitStepper::yield_criterion() const {
+  // Its measure is already signed (< 0 below yield): no reference, no threshold.
+  return OnsetCriterion(OnsetMeasure::yield_below_skin, 0, 0);
 }
 
 void OrbitStepper::stop(StepperState &state, const StopDecision &decision) const {
@@ -76,11 +83,16 @@ bool OrbitStepper::ramp(StepperState &state, const StepCallback &on_step) {
         record = attempt(state, "ramp", d0, load_factor);
         return record.result;
       },
-      [&](double, const SolveResult &result) {
+      [&](double load_factor, const SolveResult &result) {
         record.accepted = result.converged;
         // f_p with the full load at d0 is the reference for onset.
-        if (result.converged)
+        if (result.converged) {
           state.fp_after_ramp = state.fp_last = result.plastic_volume_fraction;
+          state.yield_excess_last = yield_criterion().excess(result);
+          // Yield below the skin under the full load at d0: d_yield is at or beyond the start.
+          if (load_factor >= 1 && yield_criterion().past_onset(result))
+            record_yield(state, d0, d0, result);
+        }
         on_step(record, state);
       });
   if (!ramp.reached()) {
@@ -175,72 +187,119 @@ void OrbitStepper::reject_step(StepperState &state, const StepRecord &record, do
   state.step = std::max(min_step(), step_control::shrink * (state.distance - target));
 }
 
+void OrbitStepper::record_yield(StepperState &state, double inner, double outer,
+                                const SolveResult &past) const {
+  state.yield_distance = inner;
+  state.yield_upper_bound = outer;
+  state.yield_point = past.yield_point;
+  state.yield_point_depth = past.yield_point_depth;
+  if (parameters.onset_measure == OnsetMeasure::yield_below_skin) {
+    state.onset_distance = inner;
+    state.onset_upper_bound = outer;
+  }
+}
+
 bool OrbitStepper::settle_onset(StepperState &state, StepRecord &record, double target,
                                 const StepCallback &on_step) {
+  const OnsetCriterion yield = yield_criterion();
   const OnsetCriterion onset = onset_criterion(state);
-  if (state.onset_distance || !onset.past_onset(record.result))
+  // With 'yield below skin' as the headline, onset is recorded with the yield crossing.
+  const bool separate_onset = parameters.onset_measure != OnsetMeasure::yield_below_skin;
+  const bool yield_crossed = !state.yield_distance && yield.past_onset(record.result);
+  const bool onset_crossed =
+      separate_onset && !state.onset_distance && onset.past_onset(record.result);
+  if (!yield_crossed && !onset_crossed)
     return true;
   if (!parameters.refine_onset || !(state.distance - target > min_step())) {
-    state.onset_distance = target;
-    state.onset_upper_bound = state.distance;
+    if (yield_crossed)
+      record_yield(state, target, state.distance, record.result);
+    if (onset_crossed) {
+      state.onset_distance = target;
+      state.onset_upper_bound = state.distance;
+    }
     return true;
   }
   problem.rollback();
-  refine_onset(state, target, state.distance, onset.excess(record.result), on_step);
-  // Re-solve the accepted step from the committed state (the refinement discarded it). The
-  // fresh record has no compliance ratio (0) and is not checked against the divergence again.
+  const SolveResult past = record.result;
+  if (yield_crossed) {
+    const Crossing c = refine_crossing(state, yield, target, past, state.distance,
+                                       state.yield_excess_last, on_step);
+    record_yield(state, c.inner, c.outer, c.past);
+  }
+  if (onset_crossed) {
+    const Crossing c = refine_crossing(state, onset, target, past, state.distance,
+                                       onset.excess(state.fp_last), on_step);
+    state.onset_distance = c.inner;
+    state.onset_upper_bound = c.outer;
+  }
+  // Re-solve the accepted step from the committed state (the refinement discarded it); the
+  // same solve from the same state, so its compliance is that of the first attempt.
   record = attempt(state, "step", target, 1.0);
-  if (record.result.converged)
+  if (record.result.converged) {
+    const double load_change = load_parameter(target) - state.last_load_parameter;
+    record.compliance_ratio = ComplianceMonitor::ratio(
+        ComplianceMonitor::incremental_compliance(record.result, load_change),
+        state.reference_compliance);
     return true;
+  }
   problem.rollback();
   on_step(record, state);
   state.step = std::max(min_step(), step_control::shrink * state.step);
   return false;
 }
 
-void OrbitStepper::refine_onset(StepperState &state, double inner, double outer,
-                                double excess_inner, const StepCallback &on_step) {
-  // The onset excess has crossed zero between `outer` (committed, below) and `inner` (above).
-  // It is smooth in d, so its linear interpolation between the bracket ends is close to the
+OrbitStepper::Crossing OrbitStepper::refine_crossing(StepperState &state,
+                                                     const OnsetCriterion &criterion, double inner,
+                                                     const SolveResult &past, double outer,
+                                                     double excess_outer,
+                                                     const StepCallback &on_step) {
+  // The excess has crossed zero between `outer` (committed, below) and `inner` (above). It is
+  // smooth in d, so its linear interpolation between the bracket ends is close to the
   // crossing: trial solves just outside and then just inside that estimate usually close the
   // bracket in two solves (plain bisection needs about log2(step / tolerance), e.g. 7). A trial
   // that shrinks the bracket by less than half is followed by a bisection, so the worst case
   // stays that of bisection. Trials are solved from the committed state and discarded.
   using namespace step_control;
-  const OnsetCriterion onset = onset_criterion(state);
   const double tolerance = min_step();
-  double excess_outer = onset.excess(state.fp_last);
-  bool interpolate = excess_inner > 0 && excess_outer <= 0;
+  Crossing crossing{inner, outer, past};
+  double excess_inner = criterion.excess(past);
+  // The yield measure changes its meaning at zero (utilisation below, yielded volume above):
+  // a line through both sides says little, so that crossing is bisected.
+  const bool interpolable = criterion.kind() != OnsetMeasure::yield_below_skin;
+  bool interpolate = interpolable && excess_inner > 0 && excess_outer <= 0;
   bool aim_outside = true;
-  while (outer - inner > tolerance) {
-    const double width = outer - inner;
-    double middle = 0.5 * (inner + outer);
+  while (crossing.outer - crossing.inner > tolerance) {
+    const double width = crossing.outer - crossing.inner;
+    double middle = 0.5 * (crossing.inner + crossing.outer);
     if (interpolate) {
-      const double estimate =
-          outer + (inner - outer) * (-excess_outer) / (excess_inner - excess_outer);
+      const double estimate = crossing.outer + (crossing.inner - crossing.outer) * (-excess_outer) /
+                                                   (excess_inner - excess_outer);
       const double offset = (aim_outside ? aim_offset : -aim_offset) * tolerance;
-      middle = std::clamp(estimate + offset, inner + bracket_margin * width,
-                          outer - bracket_margin * width);
+      middle = std::clamp(estimate + offset, crossing.inner + bracket_margin * width,
+                          crossing.outer - bracket_margin * width);
     }
     StepRecord record = attempt(state, "onset-bisection", middle, 1.0);
     problem.rollback();
     on_step(record, state);
-    const double excess = onset.excess(record.result);
+    const double excess = criterion.excess(record.result);
     // No equilibrium there: certainly past onset.
     const bool above = !record.result.converged || excess > 0;
     if (above) {
-      inner = middle;
-      excess_inner = record.result.converged ? excess : excess_inner;
+      crossing.inner = middle;
+      if (record.result.converged) {
+        excess_inner = excess;
+        crossing.past = record.result;
+      }
       aim_outside = true;
     } else {
-      outer = middle;
+      crossing.outer = middle;
       excess_outer = excess;
       aim_outside = false;
     }
-    interpolate = record.result.converged && outer - inner <= interpolation_progress * width;
+    interpolate = interpolable && record.result.converged &&
+                  crossing.outer - crossing.inner <= interpolation_progress * width;
   }
-  state.onset_distance = inner;
-  state.onset_upper_bound = outer;
+  return crossing;
 }
 
 void OrbitStepper::accept_step(StepperState &state, StepRecord &record, double target,
@@ -249,6 +308,7 @@ void OrbitStepper::accept_step(StepperState &state, StepRecord &record, double t
   record.accepted = true;
   const double plastic_growth = record.result.plastic_volume_fraction - state.fp_last;
   state.fp_last = record.result.plastic_volume_fraction;
+  state.yield_excess_last = yield_criterion().excess(record.result);
   const double committed_before = state.distance;
   state.distance = target;
   state.last_load_parameter = load_parameter(target);
@@ -282,8 +342,12 @@ void OrbitStepper::aim_at_compliance_divergence(StepperState &state, double comm
       state.previous_distance == committed_before ? state.previous_compliance_ratio : 0;
   state.previous_distance = state.distance;
   state.previous_compliance_ratio = ratio;
-  const auto gap =
-      compliance.distance_to_divergence(committed_before, previous_ratio, state.distance, ratio);
+  // Without the divergence criterion the target is the pole itself, where equilibrium is lost.
+  const auto gap = compliance.enabled()
+                       ? compliance.distance_to_divergence(committed_before, previous_ratio,
+                                                           state.distance, ratio)
+                       : ComplianceMonitor::distance_to_pole(committed_before, previous_ratio,
+                                                             state.distance, ratio);
   if (!gap || *gap >= state.step)
     return;
   const double aimed =

@@ -6,6 +6,7 @@
 #include "solver/failure_criteria.h"
 #include "solver/orbit_parameters.h"
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -40,8 +41,16 @@ struct StepperState {
   /// known), to extrapolate where the compliance will diverge.
   double previous_distance = 0;
   double previous_compliance_ratio = 0;
-  std::optional<double> onset_distance;    ///< [m]
+  std::optional<double> onset_distance;    ///< [m], headline onset (Orbit/Onset measure)
   std::optional<double> onset_upper_bound; ///< [m], the last distance below threshold
+  /// d_yield, first yield below the onset skin (docs/theory.md#d-yield): inner and outer end
+  /// of its bracket [m], where it happened (body frame [m]) and how deep [m], and the measure's
+  /// excess in the committed state (to interpolate its zero).
+  std::optional<double> yield_distance;
+  std::optional<double> yield_upper_bound;
+  std::array<double, 3> yield_point{{0, 0, 0}};
+  double yield_point_depth = 0;
+  double yield_excess_last = -1;
   bool finished = false;
   std::optional<double> last_converged; ///< [m], collapse bracket (outer end)
   std::optional<double> first_failed;   ///< [m], collapse bracket (inner end)
@@ -86,14 +95,23 @@ private:
   /// A failed step: shorten the step, or stop with the collapse bracketed at the minimum step.
   void reject_step(StepperState &state, const StepRecord &record, double target,
                    const StepCallback &on_step);
-  /// Record onset if the converged step at `target` crosses it, refining the crossing first.
-  /// False if the step, re-solved after the refinement, failed (the step was shortened).
+  /// Record onset and first yield if the converged step at `target` crosses them, refining
+  /// the crossings first. False if the step, re-solved after a refinement, failed (the step
+  /// was shortened).
   bool settle_onset(StepperState &state, StepRecord &record, double target,
                     const StepCallback &on_step);
-  /// Locate the onset between `inner` (past the threshold by `excess_inner` > 0) and `outer`
-  /// (the committed distance, below it) to the minimum step.
-  void refine_onset(StepperState &state, double inner, double outer, double excess_inner,
-                    const StepCallback &on_step);
+  /// One located crossing of an onset measure: bracket ends [m] and the solve just past it.
+  struct Crossing {
+    double inner = 0, outer = 0;
+    SolveResult past;
+  };
+  /// Locate the crossing of `criterion` between `inner` (past it: `past` is its solve) and
+  /// `outer` (the committed distance, below it by `excess_outer` <= 0) to the minimum step.
+  Crossing refine_crossing(StepperState &state, const OnsetCriterion &criterion, double inner,
+                           const SolveResult &past, double outer, double excess_outer,
+                           const StepCallback &on_step);
+  void record_yield(StepperState &state, double inner, double outer,
+                    const SolveResult &past) const;
   /// Commit a converged step, adapt the step and stop if collapse is bracketed.
   void accept_step(StepperState &state, StepRecord &record, double target,
                    const StepCallback &on_step);
@@ -102,6 +120,7 @@ private:
                                     double ratio) const;
   void stop(StepperState &state, const StopDecision &decision) const;
   OnsetCriterion onset_criterion(const StepperState &state) const;
+  OnsetCriterion yield_criterion() const;
   double load_parameter(double distance) const;
   double min_step() const { return parameters.minimum_step * primary_radius; }
 

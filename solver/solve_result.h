@@ -1,6 +1,7 @@
 #pragma once
 // What one quasi-static solve at one orbital distance and load factor reports
 // (docs/theory.md#step-record).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,16 @@ struct SolveResult {
   double displacement_increment_norm = 0; ///< volume average of |u - u_committed| [m]
   double max_accumulated_plastic_strain = 0;
   double max_plastic_strain_increment = 0; ///< max increase of it over the committed state
+
+  // Where yield is, against the depth below the surface (docs/theory.md#d-yield): the skin is
+  // SolverParameters::onset_skin_depth.
+  double plastic_zone_depth = 0; ///< deepest point at yield in this state, below the surface [m]
+  double max_utilisation_below_skin = 0;         ///< over the points deeper than the skin
+  double plastic_volume_fraction_below_skin = 0; ///< at yield and deeper than the skin / volume
+  /// The point below the skin nearest to or deepest in yield (the most utilised one; among
+  /// points at yield, the one whose plastic strain grew most) [m], and its depth [m].
+  std::array<double, 3> yield_point{{0, 0, 0}};
+  double yield_point_depth = 0;
 
   double assembly_time = 0; ///< wall [s]
   double solve_time = 0;    ///< linear solves incl. preconditioner setup, wall [s]

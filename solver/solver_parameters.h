@@ -52,6 +52,11 @@ struct SolverParameters {
 
   OutputFormat output_format = OutputFormat::hdf5;
 
+  /// Depth of the surface skin below which yield counts for the onset measures [m]
+  /// (SolveResult::max_utilisation_below_skin). Set from Orbit/Onset skin depth (km) by the
+  /// application, not read from the Solver section.
+  double onset_skin_depth = 0;
+
   static void declare_parameters(dealii::ParameterHandler &prm);
   /// Reads the Solver section; throws InputError naming the parameter on impossible values.
   void parse_parameters(dealii::ParameterHandler &prm);

@@ -7,7 +7,7 @@ namespace roche::solver {
 namespace {
 
 constexpr const char *kind = "fe-stepper";
-constexpr std::uint32_t kind_version = 1;
+constexpr std::uint32_t kind_version = 2; // 2: d_yield
 
 void put_optional(ArchiveWriter &w, const std::string &name, const std::optional<double> &v) {
   w.put("has_" + name, v.has_value());
@@ -35,6 +35,12 @@ ArchiveWriter archive(const StepperState &s, const CheckpointStamp &stamp) {
   w.put("finished", s.finished);
   put_optional(w, "onset_distance", s.onset_distance);
   put_optional(w, "onset_upper_bound", s.onset_upper_bound);
+  put_optional(w, "yield_distance", s.yield_distance);
+  put_optional(w, "yield_upper_bound", s.yield_upper_bound);
+  for (unsigned i = 0; i < 3; ++i)
+    w.put("yield_point_" + std::to_string(i), s.yield_point[i]);
+  w.put("yield_point_depth", s.yield_point_depth);
+  w.put("yield_excess_last", s.yield_excess_last);
   put_optional(w, "last_converged", s.last_converged);
   put_optional(w, "first_failed", s.first_failed);
   put_optional(w, "diverged_distance", s.diverged_distance);
@@ -59,6 +65,12 @@ StepperState state_of(const ArchiveReader &r) {
   s.finished = r.get_flag("finished");
   s.onset_distance = get_optional(r, "onset_distance");
   s.onset_upper_bound = get_optional(r, "onset_upper_bound");
+  s.yield_distance = get_optional(r, "yield_distance");
+  s.yield_upper_bound = get_optional(r, "yield_upper_bound");
+  for (unsigned i = 0; i < 3; ++i)
+    s.yield_point[i] = r.get<double>("yield_point_" + std::to_string(i));
+  s.yield_point_depth = r.get<double>("yield_point_depth");
+  s.yield_excess_last = r.get<double>("yield_excess_last");
   s.last_converged = get_optional(r, "last_converged");
   s.first_failed = get_optional(r, "first_failed");
   s.diverged_distance = get_optional(r, "diverged_distance");

@@ -5,6 +5,7 @@
 #include "app/analytic_report.h"
 #include "app/case_parameters.h"
 #include "app/case_setup.h"
+#include "app/coarse_mesh_run.h"
 #include "app/command.h"
 #include "app/finite_element_model.h"
 #include "app/lift_off_search.h"
@@ -12,6 +13,7 @@
 #include "app/resume_key.h"
 #include "app/run_checkpoint.h"
 #include "app/run_outputs.h"
+#include "app/summaries/error_estimate.h"
 #include "app/summaries/run_summary.h"
 #include "base/errors.h"
 #include "loads/surface_analysis.h"
@@ -124,6 +126,9 @@ void print_outcome(const solver::StepperState &state, double R, double wall,
             << (state.onset_distance
                     ? "d_onset   = " + std::to_string(*state.onset_distance / R) + " R1"
                     : std::string("d_onset   : none (f_p never grew by the threshold)"))
+            << "\nd_yield   = "
+            << (state.yield_distance ? std::to_string(*state.yield_distance / R) + " R1"
+                                     : std::string("none (no yield below the onset skin)"))
             << "\nd_collapse: "
             << (state.first_failed
                     ? "[" +
@@ -137,6 +142,14 @@ void print_outcome(const solver::StepperState &state, double R, double wall,
 /// 6. Pictures (the numbers are on disk already).
 void draw_run_pictures(const CaseSystem &system, const solver::StepperState &state,
                        double element_size, const std::filesystem::path &dir) {
+  // The first-yield point is marked on the onset map when it was found by then.
+  std::string mark;
+  if (state.yield_distance && state.onset_distance &&
+      *state.yield_distance >= *state.onset_distance) {
+    const auto &p = state.yield_point;
+    mark = std::to_string(p[0] / 1e3) + "," + std::to_string(p[1] / 1e3) + "," +
+           std::to_string(p[2] / 1e3);
+  }
   const double R = system.primary.radius;
   run_plot_script("run_history.py", {(dir / "steps.csv").string(), (dir / "summary.json").string(),
                                      (dir / "failure-history.png").string()});
@@ -146,7 +159,7 @@ void draw_run_pictures(const CaseSystem &system, const solver::StepperState &sta
                                        (dir / "failure-map-onset.png").string(),
                                        system.body.name + " at failure onset, d = " +
                                            std::to_string(*state.onset_distance / R) + " R1",
-                                       half_width, (dir / "body-surface.obj").string()});
+                                       half_width, (dir / "body-surface.obj").string(), mark});
   run_plot_script("failure_map.py",
                   {(dir / "failure-map-collapse.csv").string(),
                    (dir / "failure-map-collapse.png").string(),
@@ -257,8 +270,27 @@ int RunCommand::run(const CommandContext &context) const {
   record.info = &info;
   record.mesh = &model->mesh;
   record.wall_seconds = wall;
-  const Json summary = run_summary(record);
+  Json summary = run_summary(record);
+  if (screen.root)
+    write_json_file(dir / "summary.json", summary); // on disk before the estimate's run
+  std::optional<Json> coarse;
+  if (setup.accuracy.two_mesh_error_estimate) {
+    screen.say("\ntwo-mesh error estimate: the same run on a mesh " +
+               std::to_string(two_mesh_refinement_ratio) + " times coarser (" +
+               (dir / "error-estimate").string() + ")");
+    coarse = run_coarse_mesh(context, settings, model->mesh.report.element_size,
+                             two_mesh_refinement_ratio, comm);
+  }
+  add_error_estimates(summary, coarse ? &*coarse : nullptr, two_mesh_refinement_ratio);
   if (screen.root) {
+    std::ostringstream errors;
+    errors << "error estimate (" << summary["error_estimate"]["method"].get<std::string>()
+           << "), R1:";
+    for (const char *name : {"onset", "yield", "collapse"}) {
+      const Json &e = summary[std::string("d_") + name + "_error_RM"];
+      errors << "  d_" << name << " +- " << (e.is_number() ? to_text(e) : std::string("-"));
+    }
+    screen.say(errors.str());
     write_json_file(dir / "summary.json", summary);
     print_outcome(state, R, wall, dir);
   }

@@ -1,6 +1,6 @@
 """Failure map of a tidally loaded body: where it yields and how much it has strained.
 
-usage: failure_map.py POINTS_CSV OUT_PNG TITLE SECTION_HALF_WIDTH_KM [SURFACE_OBJ]
+usage: failure_map.py POINTS_CSV OUT_PNG TITLE SECTION_HALF_WIDTH_KM [SURFACE_OBJ [MARK]]
 
 POINTS_CSV   quadrature points of the finite-element solution, columns
              x_km,y_km,z_km,accumulated_plastic_strain,utilisation,at_yield
@@ -12,6 +12,9 @@ SECTION_HALF_WIDTH_KM
              within which quadrature points are averaged onto the surface and the sections.
 SURFACE_OBJ  optional closed surface of the body (Wavefront OBJ in km, "v x y z" and
              "f i j k" lines, 1-based, outward orientation).
+MARK         optional "x,y,z" [km]: where failure starts (the first yield below the onset
+             skin, summary.json yield_point); drawn as a star in every panel, and the points at
+             yield within each section's slab (the onset region) are outlined as small dots.
 
 The figure has two rows, accumulated plastic strain (top) and Drucker-Prager utilisation
 sqrt(J2)/(k - s I1) (bottom), each with six panels: the body seen from the +z spin pole, from
@@ -328,10 +331,18 @@ def colour_norm(name, drawn):
 # ----------------------------------------------------------------------------------------
 
 def main():
-    if len(sys.argv) not in (5, 6):
+    if len(sys.argv) not in (5, 6, 7):
         sys.exit(__doc__.split("\n\n")[1])
     points_csv, out_png, title, half_width = sys.argv[1:5]
-    surface_obj = sys.argv[5] if len(sys.argv) == 6 and sys.argv[5] else None
+    surface_obj = sys.argv[5] if len(sys.argv) >= 6 and sys.argv[5] else None
+    mark = None
+    if len(sys.argv) == 7 and sys.argv[6]:
+        try:
+            mark = np.array([float(c) for c in sys.argv[6].split(",")])
+        except ValueError:
+            sys.exit(f"failure_map.py: MARK must be x,y,z in km, not '{sys.argv[6]}'")
+        if mark.shape != (3,):
+            sys.exit(f"failure_map.py: MARK must be x,y,z in km, not '{sys.argv[6]}'")
     half_width = float(half_width)
     started = time.perf_counter()
 
@@ -383,6 +394,17 @@ def main():
             ax.set_title(sec[0], fontsize=9)
             ax.set_xlabel(sec[4])
             ax.set_ylabel(sec[5])
+            if mark is not None:
+                _, u, v, axis, _, _ = sec
+                yielding = (np.abs(xyz[:, axis]) < half_width) & (columns["at_yield"] > 0)
+                ax.scatter(xyz[yielding, u], xyz[yielding, v], s=1.5, c="k", linewidths=0,
+                           alpha=0.5)
+        if mark is not None:
+            planes = [(view[1], view[2]) for view in VIEWS] + [(sec[1], sec[2]) for sec in SECTIONS]
+            for ax, (u, v) in zip(axes[row, :], planes):
+                ax.plot(mark[u], mark[v], marker="*", ms=13, mfc="white", mec="k", mew=1.0,
+                        zorder=10, label="first yield below the skin")
+            axes[row, 0].legend(loc="upper left", fontsize=7, framealpha=0.7)
         for ax in axes[row, :]:
             ax.set_aspect("equal")
             ax.set_facecolor(BACKGROUND)

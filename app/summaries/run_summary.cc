@@ -1,5 +1,6 @@
 #include "app/summaries/run_summary.h"
 
+#include <cmath>
 #include <vector>
 
 namespace roche::app {
@@ -17,6 +18,24 @@ Json collapse_bracket(const solver::StepperState &state, double R) {
   bracket.push_back(optional_RM(state.last_converged, R));
   bracket.push_back(*state.first_failed / R);
   return bracket;
+}
+
+/// Where first yield below the skin happened: body frame [km], depth [km], and latitude and
+/// longitude about the discrete centre of mass [deg] (x toward the primary, z the spin axis).
+Json yield_point_json(const solver::StepperState &state, const solver::ProblemInfo &info) {
+  if (!state.yield_distance)
+    return Json();
+  const auto &p = state.yield_point;
+  const double x = p[0] - info.centre_of_mass[0], y = p[1] - info.centre_of_mass[1],
+               z = p[2] - info.centre_of_mass[2];
+  const double r = std::sqrt(x * x + y * y + z * z);
+  constexpr double degrees = 180 / M_PI;
+  Json j = Json::object();
+  j["body_km"] = std::vector<double>{p[0] / 1e3, p[1] / 1e3, p[2] / 1e3};
+  j["depth_km"] = state.yield_point_depth / 1e3;
+  j["latitude_deg"] = r > 0 ? std::asin(z / r) * degrees : 0.0;
+  j["longitude_deg"] = std::atan2(y, x) * degrees;
+  return j;
 }
 
 Json solver_json(const RunRecord &r) {
@@ -81,9 +100,20 @@ Json run_summary(const RunRecord &r) {
       state.onset_distance
           ? Json(std::vector<double>{*state.onset_upper_bound / R, *state.onset_distance / R})
           : Json();
+  summary["onset_measure"] = solver::to_string(orbit.onset_measure);
   summary["onset_threshold"] = orbit.onset_threshold;
+  summary["onset_skin_depth_km"] = orbit.onset_skin_depth;
+  summary["d_yield_RM"] = optional_RM(state.yield_distance, R);
+  summary["d_yield_bracket_RM"] =
+      state.yield_distance
+          ? Json(std::vector<double>{*state.yield_upper_bound / R, *state.yield_distance / R})
+          : Json();
+  summary["yield_point"] = yield_point_json(state, *r.info);
   summary["plastic_volume_fraction_after_ramp"] = state.fp_after_ramp;
   summary["d_collapse_RM"] = collapse_bracket(state, R);
+  summary["d_collapse_mid_RM"] = state.first_failed && state.last_converged
+                                     ? Json(0.5 * (*state.first_failed + *state.last_converged) / R)
+                                     : Json();
   summary["collapse_criterion"] = state.collapse_criterion;
   summary["collapse_tolerance_RM"] = orbit.minimum_step;
   for (const char *key : {"d_strip_RM", "d_disrupt_RM", "d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM",

@@ -3,6 +3,7 @@
 // sweep table of variant summaries, the critical-cohesion files.
 #include "app/case_setup.h"
 #include "app/summaries/critical_cohesion_summary.h"
+#include "app/summaries/error_estimate.h"
 #include "app/summaries/run_outcome.h"
 #include "app/summaries/run_summary.h"
 #include "app/summaries/sweep_table.h"
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -83,6 +85,57 @@ TEST(RunSummary, FailureDistancesInPrimaryRadii) {
   EXPECT_EQ(keys[5], "d_onset_RM");
   EXPECT_EQ(keys.back(), "wall_s");
   EXPECT_FALSE(survived_without_collapse(j));
+}
+
+TEST(RunSummary, FirstYieldWithItsPoint) {
+  const CaseSetup setup = read_case_setup(ellipsoid_case, {});
+  const double R = setup.system.primary.radius;
+  solver::StepperState state;
+  state.yield_distance = 2.3 * R;
+  state.yield_upper_bound = 2.31 * R;
+  state.yield_point = {0, 5e3, 5e3}; // the test's discrete centre of mass is the origin
+  state.yield_point_depth = 1.5e3;
+  const Json j = Json::parse(to_text(summary_for(setup, state)));
+  EXPECT_DOUBLE_EQ(j.at("d_yield_RM").get<double>(), 2.3);
+  EXPECT_EQ(j.at("d_yield_bracket_RM"), Json::parse("[2.31, 2.3]"));
+  const Json &p = j.at("yield_point");
+  EXPECT_EQ(p.at("body_km"), Json::parse("[0, 5, 5]"));
+  EXPECT_DOUBLE_EQ(p.at("depth_km").get<double>(), 1.5);
+  EXPECT_NEAR(p.at("latitude_deg").get<double>(), 45, 1e-12);
+  EXPECT_NEAR(p.at("longitude_deg").get<double>(), 90, 1e-12);
+  EXPECT_TRUE(j.at("d_onset_RM").is_null());
+  EXPECT_TRUE(j.at("d_collapse_mid_RM").is_null());
+}
+
+TEST(ErrorEstimate, BracketOnlyAndTwoMesh) {
+  const Json fine = Json::parse(R"({"d_onset_RM": 2.5, "d_onset_bracket_RM": [2.502, 2.5],
+      "d_yield_RM": 2.4, "d_yield_bracket_RM": [2.401, 2.4], "d_collapse_RM": [2.09, 2.089]})");
+  Json bracket_only = fine;
+  add_error_estimates(bracket_only, nullptr, two_mesh_refinement_ratio);
+  EXPECT_NEAR(bracket_only.at("d_onset_error_RM").get<double>(), 0.001, 1e-12);
+  EXPECT_NEAR(bracket_only.at("d_yield_error_RM").get<double>(), 0.0005, 1e-12);
+  EXPECT_NEAR(bracket_only.at("d_collapse_error_RM").get<double>(), 0.0005, 1e-12);
+  EXPECT_EQ(bracket_only.at("error_estimate").at("method"), "bracket");
+
+  // Coarse mesh sqrt(2) coarser: e = half bracket + |d_f - d_c| / (r^p - 1), p = 1 for onset
+  // and yield (r - 1 = 0.41421), p = 2 for collapse (r^2 - 1 = 1).
+  const Json coarse = Json::parse(R"({"d_onset_RM": 2.45, "d_onset_bracket_RM": [2.46, 2.45],
+      "d_yield_RM": 2.41, "d_yield_bracket_RM": [2.411, 2.41], "d_collapse_RM": [2.0, 1.99],
+      "mesh": {"element_size_km": 2.83}})");
+  Json two_mesh = fine;
+  add_error_estimates(two_mesh, &coarse, two_mesh_refinement_ratio);
+  EXPECT_NEAR(two_mesh.at("d_onset_error_RM").get<double>(), 0.001 + 0.05 / (M_SQRT2 - 1), 1e-9);
+  EXPECT_NEAR(two_mesh.at("d_yield_error_RM").get<double>(), 0.0005 + 0.01 / (M_SQRT2 - 1), 1e-9);
+  EXPECT_NEAR(two_mesh.at("d_collapse_error_RM").get<double>(), 0.0005 + (2.0895 - 1.995), 1e-9);
+  EXPECT_EQ(two_mesh.at("error_estimate").at("method"), "two-mesh");
+  EXPECT_EQ(two_mesh.at("error_estimate").at("coarse_element_size_km"), 2.83);
+
+  // A distance found on one mesh only has no estimate.
+  Json missing = fine;
+  const Json no_yield = Json::parse(R"({"d_onset_RM": 2.45, "d_yield_RM": null,
+      "d_collapse_RM": [2.0, 1.99]})");
+  add_error_estimates(missing, &no_yield, two_mesh_refinement_ratio);
+  EXPECT_TRUE(missing.at("d_yield_error_RM").is_null());
 }
 
 TEST(RunOutcome, CriticalCohesionReadsTheCollapseBracket) {

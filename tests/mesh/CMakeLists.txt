@@ -1,6 +1,7 @@
 # Tests of the mesh module: readers and validation, mass properties, meshing, deal.II builder.
 roche_add_gtest(test_mesh_shapes
   SOURCES test_readers.cc test_mass_properties.cc test_self_intersection.cc
+          test_surface_distance.cc
   LIBS roche_mesh DEALII LABELS mesh)
 roche_add_gtest(test_mesh_meshing
   SOURCES test_meshing.cc

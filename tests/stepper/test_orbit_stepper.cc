@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 
 using namespace roche::solver;
 
@@ -20,9 +21,11 @@ constexpr double R = 3389.5e3; // primary radius [m]
 /// lambda = (R/d)^3 the tidal load parameter.
 class ModelProblem : public EquilibriumProblem {
 public:
-  ModelProblem(double d_onset_RM, double d_collapse_RM)
+  /// First yield below the skin at d_yield_RM (default: never).
+  ModelProblem(double d_onset_RM, double d_collapse_RM, double d_yield_RM = 0.1)
       : lambda_onset(std::pow(1 / d_onset_RM, 3))
-      , lambda_collapse(std::pow(1 / d_collapse_RM, 3)) {}
+      , lambda_collapse(std::pow(1 / d_collapse_RM, 3))
+      , lambda_yield(std::pow(1 / d_yield_RM, 3)) {}
 
   SolveResult solve_at(double distance, double load_factor) override {
     ++solves;
@@ -38,6 +41,12 @@ public:
     r.plastic_volume_fraction = 0.05 + std::max(0.0, 4.0 * (lambda - lambda_onset) / lambda_onset);
     r.plastic_volume_fraction = std::min(1.0, r.plastic_volume_fraction);
     r.max_utilisation = 1.0;
+    // Below the skin: utilisation lambda / lambda_yield while elastic, then a growing yielded
+    // volume; the point where it happens is fixed.
+    r.max_utilisation_below_skin = std::min(1.0, lambda / lambda_yield);
+    r.plastic_volume_fraction_below_skin = std::max(0.0, (lambda - lambda_yield) / lambda_yield);
+    r.yield_point = {1e3, 2e3, 3e3};
+    r.yield_point_depth = 1.5e3;
     r.displacement_norm = u(lambda);
     r.displacement_increment_norm = std::abs(u(lambda) - u(committed_lambda));
     trial_lambda = lambda;
@@ -59,7 +68,7 @@ public:
 
 private:
   double u(double lambda) const { return lambda / (lambda_collapse - lambda); }
-  double lambda_onset, lambda_collapse;
+  double lambda_onset, lambda_collapse, lambda_yield;
   double committed_lambda = 0, trial_lambda = 0;
 };
 
@@ -129,6 +138,64 @@ TEST(OrbitStepper, DivergingComplianceCountsAsCollapse) {
   EXPECT_EQ(attempts_past_divergence, 0u);
   EXPECT_LE((*state.last_converged - *state.first_failed) / R, 1e-3 + 1e-12);
   EXPECT_GT(*state.last_converged, *state.first_failed);
+}
+
+TEST(OrbitStepper, LocatesFirstYieldBelowTheSkin) {
+  // The utilisation below the skin reaches 1 exactly at lambda_yield, i.e. d = 2.4 R_M.
+  ModelProblem problem(2.2, 1.9, 2.4);
+  OrbitStepper stepper(problem, parameters(), R);
+  const auto state = stepper.run([](const StepRecord &, const StepperState &) {});
+  ASSERT_TRUE(state.yield_distance && state.yield_upper_bound);
+  EXPECT_LE(*state.yield_distance / R, 2.4 + 1e-9);
+  EXPECT_GE(*state.yield_upper_bound / R, 2.4 - 1e-9);
+  EXPECT_LE((*state.yield_upper_bound - *state.yield_distance) / R, 1e-3 + 1e-12);
+  EXPECT_DOUBLE_EQ(state.yield_point[2], 3e3);
+  EXPECT_DOUBLE_EQ(state.yield_point_depth, 1.5e3);
+  // The headline onset (plastic volume growth) is located independently of it.
+  ASSERT_TRUE(state.onset_distance.has_value());
+  EXPECT_NEAR(*state.onset_distance / R, 2.2 * std::pow(1.0025, -1.0 / 3.0), 1e-3);
+}
+
+TEST(OrbitStepper, YieldBelowSkinAsTheHeadlineOnset) {
+  ModelProblem problem(2.2, 1.9, 2.4);
+  auto p = parameters();
+  p.onset_measure = OnsetMeasure::yield_below_skin;
+  OrbitStepper stepper(problem, p, R);
+  const auto state = stepper.run([](const StepRecord &, const StepperState &) {});
+  ASSERT_TRUE(state.onset_distance && state.yield_distance);
+  EXPECT_DOUBLE_EQ(*state.onset_distance, *state.yield_distance);
+  EXPECT_DOUBLE_EQ(*state.onset_upper_bound, *state.yield_upper_bound);
+}
+
+TEST(OrbitStepper, YieldAlreadyAtTheStartIsReportedThere) {
+  ModelProblem problem(2.2, 1.9, 3.0); // yields below the skin outside the start at 2.76
+  OrbitStepper stepper(problem, parameters(), R);
+  const auto state = stepper.run([](const StepRecord &, const StepperState &) {});
+  ASSERT_TRUE(state.yield_distance.has_value());
+  EXPECT_DOUBLE_EQ(*state.yield_distance / R, 2.76);
+}
+
+TEST(OrbitStepper, LossOfEquilibriumWithoutTheComplianceCriterion) {
+  // Factor 0 (the default): collapse is where the model has no equilibrium, 1.9 R_M, located
+  // with steps aimed at the compliance pole - in no more solves than with a factor so large
+  // that it never triggers (no aiming).
+  auto count = [](double factor, StepperState &state) {
+    ModelProblem problem(2.2, 1.9);
+    auto p = parameters();
+    p.compliance_divergence = factor;
+    OrbitStepper stepper(problem, p, R);
+    state = stepper.run([](const StepRecord &, const StepperState &) {});
+    return problem.solves;
+  };
+  StepperState aimed, plain;
+  const unsigned aimed_solves = count(0, aimed), plain_solves = count(1e9, plain);
+  ASSERT_TRUE(aimed.last_converged && aimed.first_failed);
+  EXPECT_GE(*aimed.last_converged / R, 1.9);
+  EXPECT_LE(*aimed.first_failed / R, 1.9);
+  EXPECT_LE((*aimed.last_converged - *aimed.first_failed) / R, 1e-3 + 1e-12);
+  EXPECT_LE(aimed_solves, plain_solves);
+  std::cout << "solves to the loss of equilibrium: aimed at the pole " << aimed_solves
+            << ", not aimed " << plain_solves << "\n";
 }
 
 TEST(OrbitStepper, ReachesTheEndWithoutCollapse) {
