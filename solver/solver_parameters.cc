@@ -65,6 +65,19 @@ std::string to_string(OutputFormat format) {
   return "?";
 }
 
+FieldRepresentation parse_field_representation(const std::string &name) {
+  if (name == "linear")
+    return FieldRepresentation::linear;
+  if (name == "cell average")
+    return FieldRepresentation::cell_average;
+  throw InputError("Solver/Field representation must be one of linear|cell average, not '" + name +
+                   "'");
+}
+
+std::string to_string(FieldRepresentation representation) {
+  return representation == FieldRepresentation::linear ? "linear" : "cell average";
+}
+
 void SolverParameters::declare_parameters(dealii::ParameterHandler &prm) {
   using dealii::Patterns::Bool;
   using dealii::Patterns::Double;
@@ -127,6 +140,11 @@ void SolverParameters::declare_parameters(dealii::ParameterHandler &prm) {
       "instead of at every quadrature point.");
   prm.declare_entry("Output format", "hdf5", Selection("none|hdf5|vtu|both"),
                     "Field output per solve: HDF5 + XDMF (ParaView), VTU, both, or none.");
+  prm.declare_entry("Field representation", "linear", Selection("linear|cell average"),
+                    "How the quadrature-point fields (stress, I1, sqrt(J2), utilisation, "
+                    "plastic strain, body force) are written: linear (per cell, the L2 "
+                    "projection onto discontinuous linear functions; for elastic P2 on straight "
+                    "cells the FE stress itself) or cell average (one value per cell).");
   prm.leave_subsection();
 }
 
@@ -148,6 +166,7 @@ void SolverParameters::parse_parameters(dealii::ParameterHandler &prm) {
   direct_solver_limit = prm.get_integer("Direct solver limit (DOFs)");
   self_gravity_at_nodes = prm.get_bool("Self-gravity at nodes");
   output_format = parse_output_format(prm.get("Output format"));
+  field_representation = parse_field_representation(prm.get("Field representation"));
   prm.leave_subsection();
   validate();
 }

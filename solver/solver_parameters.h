@@ -21,6 +21,12 @@ enum class OutputFormat { none, hdf5, vtu, both };
 OutputFormat parse_output_format(const std::string &name);
 std::string to_string(OutputFormat format);
 
+/// How the quadrature-point fields (stress, strain, utilisation, ...) are written: per cell
+/// linear (the L2 projection onto discontinuous P1, docs/solver.md#output) or cell averages.
+enum class FieldRepresentation { linear, cell_average };
+FieldRepresentation parse_field_representation(const std::string &name);
+std::string to_string(FieldRepresentation representation);
+
 struct SolverParameters {
   unsigned element_degree = 2; ///< FE_SimplexP degree, 1 or 2
   /// With degree 2 and an analytic shape (sphere, ellipsoid): quadratic (isoparametric)
@@ -51,6 +57,7 @@ struct SolverParameters {
   bool self_gravity_at_nodes = false;
 
   OutputFormat output_format = OutputFormat::hdf5;
+  FieldRepresentation field_representation = FieldRepresentation::linear;
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   /// Reads the Solver section; throws InputError naming the parameter on impossible values.
