@@ -1,6 +1,7 @@
 # Tests of the free-body FE solver against closed forms (docs/solver.md §5). Small meshes; the
 # larger versions are benchmarks (bench/solver).
-add_library(roche_solver_test_support STATIC solver_test_support.cc)
+add_library(roche_solver_test_support STATIC solver_test_support.cc elastic_ellipsoid.cc
+                                             field_file_probe.cc)
 target_link_libraries(roche_solver_test_support PUBLIC roche_solver roche_materials roche_loads)
 roche_use_dealii(roche_solver_test_support)
 
@@ -12,7 +13,7 @@ roche_add_gtest(test_solver
   LABELS solver)
 
 roche_add_mpi_gtest(test_solver_mpi NP 2
-  SOURCES test_main_mpi.cc test_mpi_consistency.cc
+  SOURCES test_main_mpi.cc test_mpi_consistency.cc test_field_output.cc
   LIBS roche_solver_test_support
   LABELS solver)
 
