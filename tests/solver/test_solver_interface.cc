@@ -160,13 +160,17 @@ TEST(SolverParameters, ParsesAndValidates) {
                               "  set Element degree = 1\n"
                               "  set Linear solver = gmres-gamg\n"
                               "  set Output format = both\n"
+                              "  set Field representation = cell average\n"
                               "end\n");
   SolverParameters p;
   p.parse_parameters(prm);
   EXPECT_EQ(p.element_degree, 1u);
   EXPECT_EQ(p.linear_solver, LinearSolverKind::gmres_gamg);
   EXPECT_EQ(p.output_format, OutputFormat::both);
+  EXPECT_EQ(p.field_representation, FieldRepresentation::cell_average);
+  EXPECT_EQ(SolverParameters().field_representation, FieldRepresentation::linear);
   EXPECT_THROW(parse_linear_solver("ilu"), InputError);
+  EXPECT_THROW(parse_field_representation("quadratic"), InputError);
   SolverParameters bad;
   bad.residual_tolerance = 0;
   EXPECT_THROW(bad.validate(), InputError);
