@@ -3,8 +3,10 @@
 // the point values onto discontinuous P1 (the local 4x4 mass matrix with the element's own
 // quadrature). That quadrature integrates P1 x P1 exactly on straight cells, so a field that is
 // linear per cell - the stress of elastic P2 - is reproduced exactly, and a constant one (P1)
-// stays constant; otherwise it is the best linear fit in L2. `Solver/Field representation =
-// cell average` writes one value per cell instead.
+// stays constant; otherwise it is the best linear fit in L2, with the slope of sqrt(J2),
+// utilisation and accumulated plastic strain limited so they keep the bounds they have at every
+// point.
+// `Solver/Field representation = cell average` writes one value per cell instead.
 // HDF5 + XDMF with patches of degree 1 (degree-2 simplex patches corrupt the heap in the
 // HDF5 writer of deal.II 9.4, docs/developing.md#debian-stack); VTU with degree-2 patches on
 // request.
@@ -20,9 +22,12 @@
 
 #include "base/errors.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <tuple>
 
 namespace roche::solver {
 
@@ -49,6 +54,12 @@ constexpr std::array<const char *, 19> point_field_names{"stress_xx",
                                                          "body_force_y",
                                                          "body_force_z"};
 constexpr unsigned n_point_fields = point_field_names.size();
+/// Fields bounded at every point (sqrt(J2) >= 0, 0 <= U <= 1, accumulated plastic strain >= 0):
+/// their projection keeps the bounds.
+constexpr std::array<std::tuple<unsigned, double, double>, 3> bounded_fields{
+    {{7, 0.0, std::numeric_limits<double>::infinity()},
+     {8, 0.0, 1.0},
+     {15, 0.0, std::numeric_limits<double>::infinity()}}};
 using PointValues = std::array<double, n_point_fields>;
 
 PointValues point_values(const QuadraturePointData &pt) {
@@ -66,6 +77,26 @@ PointValues point_values(const QuadraturePointData &pt) {
   for (unsigned d = 0; d < 3; ++d)
     v[16 + d] = pt.body_force[d];
   return v;
+}
+
+/// Scale the deviations of the vertex values c(., k) from the cell average (itself within
+/// [low, high]) by the largest factor <= 1 that brings every vertex inside [low, high]. Where
+/// the point data jump inside the cell (plastic at some points, elastic at others), the L2
+/// projection overshoots; this limiter keeps the cell average (on straight cells the mean of
+/// the vertex values) and the slope's direction.
+void limit_to_bounds(dealii::FullMatrix<double> &c, unsigned k, double average, double low,
+                     double high) {
+  average = std::clamp(average, low, high);
+  double theta = 1;
+  for (unsigned i = 0; i < c.m(); ++i) {
+    const double d = c(i, k) - average;
+    if (c(i, k) > high)
+      theta = std::min(theta, (high - average) / d);
+    else if (c(i, k) < low)
+      theta = std::min(theta, (low - average) / d);
+  }
+  for (unsigned i = 0; i < c.m(); ++i)
+    c(i, k) = average + theta * (c(i, k) - average);
 }
 
 /// The quadrature-point fields as DataOut data: linear per cell (a discontinuous P1 DoF
@@ -145,8 +176,20 @@ void PointFields::project_linear(const FreeBodyProblem::Impl &m) {
             rhs(i, k) += w * v[k];
         }
       }
+      // Constants are in P1 (sum_i phi_i = 1): the sums of M and of the right-hand side are
+      // the cell's volume and integrals, i.e. the cell averages that the limiter keeps.
+      double volume = 0;
+      for (unsigned i = 0; i < n_shape; ++i)
+        for (unsigned j = 0; j < n_shape; ++j)
+          volume += mass(i, j);
       mass.gauss_jordan();
       mass.mmult(coefficients, rhs);
+      for (const auto &[k, low, high] : bounded_fields) {
+        double average = 0;
+        for (unsigned i = 0; i < n_shape; ++i)
+          average += rhs(i, k) / volume;
+        limit_to_bounds(coefficients, k, average, low, high);
+      }
       cell->get_dof_indices(dofs);
       for (unsigned k = 0; k < n_point_fields; ++k)
         for (unsigned i = 0; i < n_shape; ++i)
