@@ -95,8 +95,8 @@ void limit_to_bounds(dealii::FullMatrix<double> &c, unsigned k, double average, 
     else if (c(i, k) < low)
       theta = std::min(theta, (low - average) / d);
   }
-  for (unsigned i = 0; i < c.m(); ++i)
-    c(i, k) = average + theta * (c(i, k) - average);
+  for (unsigned i = 0; i < c.m(); ++i) // the clamp only removes round-off
+    c(i, k) = std::clamp(average + theta * (c(i, k) - average), low, high);
 }
 
 /// The quadrature-point fields as DataOut data: linear per cell (a discontinuous P1 DoF

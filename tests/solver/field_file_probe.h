@@ -19,6 +19,10 @@ public:
   /// Reads the mesh ("nodes", "cells") and the scalar datasets `fields` of `h5`.
   FieldFileProbe(const std::string &h5, const std::vector<std::string> &fields);
   unsigned long n_cells() const { return cells_.size() / 4; }
+  /// Node indices of the tetrahedra, four per cell.
+  const std::vector<unsigned> &cells() const { return cells_; }
+  /// The values of a dataset read at construction, one per node.
+  const std::vector<double> &field(const std::string &name) const { return fields_.at(name); }
   /// Field `name` at x, averaged over every tetrahedron that contains x (a point on a shared
   /// face, edge or vertex lies in several). Throws std::runtime_error when none contains it.
   double value(const std::string &name, const dealii::Point<3> &x) const;

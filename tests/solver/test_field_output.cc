@@ -10,6 +10,7 @@
 #include "field_file_probe.h"
 #include "loads/ellipsoid_gravity.h"
 #include "loads/point_mass_tide.h"
+#include "materials/make_stress_update.h"
 #include "solver/free_body_problem.h"
 #include "solver_test_support.h"
 
@@ -20,10 +21,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 namespace roche::solver {
 namespace {
@@ -152,6 +155,91 @@ TEST(FieldOutput, WrittenStressOfTheElasticDeeveMatchesTheExactSolution) {
     EXPECT_LT(linear.error[k], tolerance) << "probe " << k;
     EXPECT_GT(average.error[k], tolerance) << "probe " << k;
   }
+}
+
+/// Cell averages and ranges of the written fields of a plastic body (the thick sphere of the
+/// MPI test at 0.6 of its limit pressure, straight cells).
+struct Written {
+  std::map<std::string, std::vector<double>> vertex_mean; ///< per cell, in file order
+  std::map<std::string, std::pair<double, double>> range;
+  double plastic_fraction = 0;
+};
+
+Written write_plastic_sphere(FieldRepresentation representation,
+                             const std::vector<std::string> &names) {
+  constexpr double a = 1, b = 2, C = 1e5, phi = 30 * M_PI / 180;
+  dealii::Triangulation<3> mesh;
+  test::make_shell(mesh, a, b, 1);
+  materials::MaterialParameters m;
+  m.youngs_modulus = 1e8;
+  m.poisson_ratio = 0.3;
+  m.cohesion = C;
+  m.friction_angle = m.dilatancy_angle = phi;
+  const double p = test::mohr_coulomb_sphere_limit_pressure(a, b, C, phi);
+  BodyLoads loads;
+  loads.density = 1000;
+  loads.tractions.push_back(
+      {0, [p](const dealii::Point<3> &, const dealii::Tensor<1, 3> &n) { return -p * n; }});
+  SolverParameters prm;
+  prm.curved_boundary = false; // straight cells: the vertex mean of a linear field is its average
+  prm.field_representation = representation;
+  FreeBodyProblem problem(MPI_COMM_WORLD, mesh, prm, materials::make_stress_update(m), loads,
+                          test::shell_projection(a, b));
+  const auto result = problem.solve(0, 0.6);
+  EXPECT_TRUE(result.converged) << result.failure_reason;
+  const auto tag = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, static_cast<int>(getpid()));
+  const auto directory =
+      std::filesystem::temp_directory_path() / ("roche-field-output-" + std::to_string(tag));
+  problem.write_fields(directory, "sphere", OutputFormat::hdf5);
+  MPI_Barrier(MPI_COMM_WORLD);
+  const test::FieldFileProbe file((directory / "sphere.h5").string(), names);
+  Written w;
+  w.plastic_fraction = result.plastic_volume_fraction;
+  for (const auto &name : names) {
+    const auto &f = file.field(name);
+    auto &mean = w.vertex_mean[name];
+    for (std::size_t c = 0; c < file.cells().size(); c += 4) {
+      double sum = 0;
+      for (unsigned k = 0; k < 4; ++k)
+        sum += f[file.cells()[c + k]];
+      mean.push_back(sum / 4);
+    }
+    w.range[name] = {*std::min_element(f.begin(), f.end()), *std::max_element(f.begin(), f.end())};
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::filesystem::remove_all(directory);
+  return w;
+}
+
+// Where the body is partly plastic the point data jump inside a cell; the linear fields keep the
+// cell averages (so nothing the averages showed is lost) and the bounded fields their bounds.
+TEST(FieldOutput, LinearFieldsKeepCellAveragesAndBoundsOfAPlasticBody) {
+  const std::vector<std::string> names{"stress_xx", "sqrt_J2", "utilisation",
+                                       "accumulated_plastic_strain"};
+  const Written linear = write_plastic_sphere(FieldRepresentation::linear, names);
+  const Written average = write_plastic_sphere(FieldRepresentation::cell_average, names);
+  ASSERT_GT(linear.plastic_fraction, 0.05); // a plastic zone with an elastic-plastic boundary
+  for (const auto &name : names) {
+    const auto &l = linear.vertex_mean.at(name), &c = average.vertex_mean.at(name);
+    ASSERT_EQ(l.size(), c.size());
+    double diff = 0, scale = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      diff = std::max(diff, std::abs(l[i] - c[i]));
+      scale = std::max(scale, std::abs(c[i]));
+    }
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::cout << "plastic thick sphere (f_p " << linear.plastic_fraction << "), " << name
+                << ": linear range [" << linear.range.at(name).first << ", "
+                << linear.range.at(name).second << "], cell-average range ["
+                << average.range.at(name).first << ", " << average.range.at(name).second
+                << "], max |vertex mean - cell average| " << diff / scale << " of max\n";
+    EXPECT_LT(diff, 1e-6 * scale) << name; // single-precision patches
+  }
+  EXPECT_GE(linear.range.at("utilisation").first, 0.0);
+  EXPECT_LE(linear.range.at("utilisation").second, 1.0);
+  EXPECT_GE(linear.range.at("accumulated_plastic_strain").first, 0.0);
+  EXPECT_GE(linear.range.at("sqrt_J2").first, 0.0);
 }
 
 } // namespace
