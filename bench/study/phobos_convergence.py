@@ -31,6 +31,7 @@ def run_size(ctx, size_km):
         s = r.pop("summary")
         r.update({"size_km": size_km, "element_size_km": s["mesh"]["element_size_km"],
                   "n_cells": s["mesh"]["n_cells"], "d_onset_RM": s["d_onset_RM"],
+                  "d_yield_RM": s.get("d_yield_RM"), "onset_measure": s.get("onset_measure"),
                   "d_collapse_RM": s["d_collapse_RM"],
                   "d_collapse_mid_RM": common.bracket_mid(s["d_collapse_RM"]),
                   "d_disrupt_RM": s["d_disrupt_RM"], "d_lift_RM": s["d_lift_RM"],
@@ -107,7 +108,8 @@ def analyse(rows, name):
 def run(ctx, shared):
     mode = "quick" if ctx.quick else "full"
     rows = [run_size(ctx, s) for s in SIZES_KM[mode]]
-    results = {name: analyse(rows, name) for name in ("d_onset_RM", "d_collapse_mid_RM")}
+    results = {name: analyse(rows, name)
+               for name in ("d_onset_RM", "d_yield_RM", "d_collapse_mid_RM")}
     shared["phobos"] = {"rows": rows, "richardson": results}
     table_rows = []
     for r in rows:
@@ -117,6 +119,7 @@ def run(ctx, shared):
                            f"{r['wall_s']:.1f}" if good else "",
                            f"{r['peak_memory_mb']:.0f}" if good else "",
                            common.fmt(r.get("d_onset_RM"), 5) if good else "",
+                           common.fmt(r.get("d_yield_RM"), 5) if good else "",
                            f"[{b[0]:.5f}, {b[1]:.5f}]" if b else "",
                            "" if good else references.row_status(r)])
     md = ["## 3. Real Phobos shape: convergence under mesh refinement\n",
@@ -124,9 +127,11 @@ def run(ctx, shared):
           f"defaults but `Orbit/Collapse tolerance (primary radii) = {COLLAPSE_TOLERANCE}` so "
           "that the bracket resolves the differences between meshes.\n",
           common.table(["element size [km]", "tetrahedra", "DOFs", "wall [s]",
-                        "peak memory [MB]", "d_onset [R_M]", "d_collapse bracket [R_M]",
+                        "peak memory [MB]", "d_onset [R_M]", "d_yield [R_M]",
+                        "d_collapse bracket [R_M]",
                         "note"], table_rows)]
-    for name, label in (("d_onset_RM", "d_onset"), ("d_collapse_mid_RM", "d_collapse (midpoint)")):
+    for name, label in (("d_onset_RM", "d_onset"), ("d_yield_RM", "d_yield"),
+                        ("d_collapse_mid_RM", "d_collapse (midpoint)")):
         a = results[name]
         if a is None:
             md.append(f"* {label}: no converged run.")
