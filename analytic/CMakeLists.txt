@@ -3,6 +3,7 @@ add_library(roche_analytic STATIC
   shape_integrals.cc
   roche_limits.cc
   holsapple.cc
+  admissible_field_bound.cc
   root_search.cc
   analytic_map.cc
   ellipsoid_potential.cc)

@@ -39,25 +39,36 @@ double drucker_prager_excess(const std::array<double, 3> &p, const DruckerPrager
 std::string DisruptionDistance::explanation() const {
   switch (outcome) {
   case Outcome::fails_at_distance:
-    return "volume-averaged criterion first violated at d_disrupt";
+    return criterion + " first violated at " + distance_name;
   case Outcome::survives_whole_range:
-    return "no root in range: the volume-averaged criterion holds down to the smallest distance "
-           "searched";
+    return "no root in range: the " + criterion + " holds down to the smallest distance searched";
   case Outcome::fails_whole_range:
-    return "no root in range: the volume-averaged criterion is violated already at the largest "
-           "distance searched (the shape is not self-supporting with this strength)";
+    return "no root in range: the " + criterion +
+           " is violated already at the largest distance searched (" + fails_whole_range_meaning +
+           ")";
   }
   return {};
 }
 
 DisruptionDistance disruption_distance(const SatelliteSystem &s, const DruckerPragerCone &cone,
                                        double cohesion, double d_min, double d_max) {
+  return scaled_average_violation(s, cone, cohesion, 1.0, d_min, d_max);
+}
+
+DisruptionDistance scaled_average_violation(const SatelliteSystem &s, const DruckerPragerCone &cone,
+                                            double cohesion, double stress_scale, double d_min,
+                                            double d_max) {
   s.validate();
   if (!(cohesion >= 0))
     throw InputError("cohesion must be >= 0");
+  if (!(stress_scale > 0))
+    throw InputError("the stress scale of the averaged criterion must be > 0");
   const auto A = shape_integrals(s.a, s.b, s.c);
   auto excess = [&](double d) {
-    return drucker_prager_excess(volume_averaged_stress(s, A, d), cone, cohesion);
+    auto sigma = volume_averaged_stress(s, A, d);
+    for (double &si : sigma)
+      si *= stress_scale;
+    return drucker_prager_excess(sigma, cone, cohesion);
   };
   DisruptionDistance result;
   result.search_min = d_min;

@@ -41,6 +41,11 @@ struct DisruptionDistance {
   Outcome outcome = Outcome::survives_whole_range;
   std::optional<double> distance;        ///< [m], set only for fails_at_distance
   double search_min = 0, search_max = 0; ///< the range [d_min, d_max] searched [m]
+  /// The criterion and the distance it defines, as the explanation names them.
+  std::string criterion = "volume-averaged criterion";
+  std::string distance_name = "d_disrupt";
+  /// What fails_whole_range means for this criterion.
+  std::string fails_whole_range_meaning = "the shape is not self-supporting with this strength";
   /// One sentence: where the criterion is first violated, or why there is no root in range.
   std::string explanation() const;
 };
@@ -52,6 +57,14 @@ struct DisruptionDistance {
 /// stays violated, the sign change is unique and the scan cannot step over a pair of roots.
 DisruptionDistance disruption_distance(const SatelliteSystem &system, const DruckerPragerCone &cone,
                                        double cohesion, double d_min, double d_max);
+
+/// The same search for the excess of the scaled average, stress_scale * sigma_bar (scale > 0):
+/// the largest d in [d_min, d_max] with stress_scale (sqrt(J2) + s I1)(sigma_bar) - k > 0. The
+/// scale keeps the excess convex in d^-3, so the search is as exact as for scale 1
+/// (disruption_distance); analytic/admissible_field_bound.h uses scale 5/2.
+DisruptionDistance scaled_average_violation(const SatelliteSystem &system,
+                                            const DruckerPragerCone &cone, double cohesion,
+                                            double stress_scale, double d_min, double d_max);
 
 /// C_crit(d): the least bulk cohesion [Pa] at which the volume-averaged criterion holds at d.
 /// Closed form because k is linear in C: C = max(0, (sqrt(J2) + s I1) / k_per_cohesion).

@@ -9,7 +9,9 @@ add_library(roche_app STATIC
   case_parameters.cc
   case_setup.cc
   case_system.cc
+  cohesion_trials.cc
   command.cc
+  critical_cohesion_search.cc
   finite_element_model.cc
   json.cc
   lift_off_search.cc

@@ -1,5 +1,6 @@
 #include "app/analytic_report.h"
 
+#include "analytic/admissible_field_bound.h"
 #include "analytic/holsapple.h"
 #include "analytic/roche_limits.h"
 #include "analytic/shape_integrals.h"
@@ -46,6 +47,13 @@ Json analytic_limits(const CaseSystem &system, const solver::OrbitParameters &or
     status += range;
   }
   j["d_disrupt_status"] = status;
+  // The limit-analysis bracket of the ellipsoid's collapse (docs/theory.md#admissible-field-bound):
+  // the volume-averaged distance is d_disrupt itself, the admissible-field bound its (5/2) twin.
+  j["d_bound_average_RM"] = j["d_disrupt_RM"];
+  const auto admissible = analytic::admissible_bound_distance(s, search_cone, strength, R + s.a,
+                                                              disrupt_search_max_RM * R);
+  j["d_bound_admissible_RM"] = admissible.distance ? Json(*admissible.distance / R) : Json();
+  j["d_bound_admissible_status"] = admissible.explanation();
   j["deeve_km"] = std::array<double, 3>{s.a / 1e3, s.b / 1e3, s.c / 1e3};
   j["deeve_source"] = system.deeve_source;
   j["A"] = A;
@@ -59,6 +67,7 @@ Json analytic_limits(const CaseSystem &system, const solver::OrbitParameters &or
       Json row = Json::object();
       row["d_RM"] = d;
       row["C_crit_kPa"] = analytic::critical_cohesion(s, cone, d * R) / 1e3;
+      row["C_crit_admissible_kPa"] = analytic::admissible_critical_cohesion(s, cone, d * R) / 1e3;
       ccrit.push_back(row);
     }
   }
@@ -112,12 +121,15 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
     const char *label;
     const char *key;
   };
-  const Row rows[] = {{"classic rigid Roche limit (2 rho1/rho2)^(1/3) R1", "d_rrl_RM"},
-                      {"rigid limit with rotation (3 rho1/rho2)^(1/3) R1", "d_rrl_rotating_RM"},
-                      {"fluid Roche limit 2.455 (rho1/rho2)^(1/3) R1", "d_frl_RM"},
-                      {"d_strip, second-order rigid limit (paper Eq. 16)", "d_strip_RM"},
-                      {"d_strip, full balance before expansion (paper Eq. 12)", "d_strip_full_RM"},
-                      {"d_disrupt, Holsapple volume-averaged DP", "d_disrupt_RM"}};
+  const Row rows[] = {
+      {"classic rigid Roche limit (2 rho1/rho2)^(1/3) R1", "d_rrl_RM"},
+      {"rigid limit with rotation (3 rho1/rho2)^(1/3) R1", "d_rrl_rotating_RM"},
+      {"fluid Roche limit 2.455 (rho1/rho2)^(1/3) R1", "d_frl_RM"},
+      {"d_strip, second-order rigid limit (paper Eq. 16)", "d_strip_RM"},
+      {"d_strip, full balance before expansion (paper Eq. 12)", "d_strip_full_RM"},
+      {"d_disrupt, Holsapple volume-averaged DP", "d_disrupt_RM"},
+      {"d_bound_average: no equilibrium closer (= d_disrupt)", "d_bound_average_RM"},
+      {"d_bound_admissible: safe farther out (5/2 sigma_bar)", "d_bound_admissible_RM"}};
   std::size_t width = 0;
   for (const auto &row : rows)
     width = std::max(width, std::string(row.label).size());
@@ -135,6 +147,13 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
   if (d_disrupt != limits.end() && d_disrupt->is_null() && status != limits.end() &&
       status->is_string())
     out << "  d_disrupt: " << status->get<std::string>() << "\n";
+  const auto d_admissible = limits.find("d_bound_admissible_RM");
+  const auto admissible_status = limits.find("d_bound_admissible_status");
+  if (d_admissible != limits.end() && d_admissible->is_null() &&
+      admissible_status != limits.end() && admissible_status->is_string())
+    out << "  d_bound_admissible: " << admissible_status->get<std::string>() << "\n";
+  out << "  collapse bracket (ellipsoid, quadrupole tide, associated flow): d_bound_average <= "
+         "d_collapse <= d_bound_admissible\n";
 }
 
 } // namespace roche::app

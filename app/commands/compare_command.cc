@@ -58,6 +58,7 @@ public:
     analytic_row("d_strip_RM", "d_strip, second-order rigid limit (paper Eq. 16)");
     analytic_row("d_strip_full_RM", "d_strip, full balance (paper Eq. 12)");
     analytic_row("d_disrupt_RM", "d_disrupt, Holsapple volume-averaged");
+    analytic_row("d_bound_admissible_RM", "d_bound_admissible, admissible-field bound");
     analytic_row("d_rrl_rotating_RM", "rigid limit with rotation");
     analytic_row("d_rrl_RM", "classic rigid Roche limit");
     const std::string missing_surface =

@@ -1,15 +1,19 @@
-// roche critical-cohesion <case.prm>: for each distance, the least bulk cohesion at which the
-// FEM body still has an equilibrium there (bisection on C, each trial a full `roche run` from
-// the start orbit), beside Holsapple's volume-averaged C_crit(d).
+// roche critical-cohesion <case.prm>: for each distance, the least bulk cohesion at which the FE
+// body survives to it (collapse) and the least with no FE onset before it, beside the two
+// closed-form bounds of the case's DEEVE: Holsapple's volume average C_avg(d) and the
+// admissible-field bound C_adm(d) = (5/2) C_avg(d) (docs/theory.md#admissible-field-bound).
+// The search is in app/critical_cohesion_search.h, the child runs in app/cohesion_trials.h.
+#include "analytic/admissible_field_bound.h"
 #include "analytic/holsapple.h"
 #include "app/case_parameters.h"
 #include "app/case_setup.h"
+#include "app/cohesion_trials.h"
 #include "app/command.h"
 #include "app/json.h"
-#include "app/subprocess_runner.h"
+#include "app/plotting.h"
 #include "app/summaries/critical_cohesion_summary.h"
-#include "app/summaries/run_outcome.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -18,57 +22,100 @@
 namespace roche::app {
 
 namespace {
-std::vector<double> parse_distances(const std::string &text) {
+double parse_number(const std::string &option, const std::string &text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception &) {
+    used = 0;
+  }
+  if (used == 0 || text.find_first_not_of(" \t", used) != std::string::npos ||
+      !std::isfinite(value))
+    throw InputError("--" + option + ": '" + text + "' is not a number");
+  return value;
+}
+
+std::vector<double> parse_distances(const std::string &text, double start_RM) {
   std::vector<double> d;
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
-    try {
-      d.push_back(std::stod(item));
-    } catch (const std::exception &) {
-      throw InputError("--distances: '" + item + "' is not a number (primary radii)");
-    }
+    const double value = parse_number("distances", item);
+    if (!(value > 1.0 && value < start_RM))
+      throw InputError("--distances: " + item +
+                       " is not between 1 primary radius and the start distance " +
+                       std::to_string(start_RM) + " (primary radii)");
+    d.push_back(value);
   }
   if (d.empty())
     throw InputError("--distances needs at least one distance (primary radii)");
+  std::sort(d.begin(), d.end(), std::greater<>());
+  d.erase(std::unique(d.begin(), d.end()), d.end());
   return d;
 }
 
-/// Survival of each (d, C): a child `roche run` from the start orbit to d with cohesion C [kPa]
-/// that finds no collapse (1) or collapses (0). A child that fails is an error.
-std::vector<int> run_trials(const CommandContext &context,
-                            const std::vector<std::pair<double, double>> &trials, unsigned jobs) {
-  std::vector<ChildRun> children;
-  for (const auto &[d, C] : trials) {
-    char tag[64];
-    std::snprintf(tag, sizeof tag, "d%.4f-C%.4f", d, C);
-    const auto folder = context.output_directory / "trials" / tag;
-    std::filesystem::create_directories(folder);
-    ChildRun child;
-    child.arguments = {"run",
-                       "--output",
-                       folder.string(),
-                       "--set",
-                       "Orbit/End distance (primary radii)=" + std::to_string(d),
-                       "--set",
-                       "Material/Cohesion (kPa)=" + std::to_string(C),
-                       "--set",
-                       "Output/Plots=false"};
-    for (const auto &o : context.overrides)
-      child.arguments.insert(child.arguments.end(), {"--set", o});
-    child.arguments.push_back(std::filesystem::absolute(context.parameter_file).string());
-    child.log = folder / "log.txt";
-    children.push_back(child);
+unsigned parse_jobs(const CommandContext &context) {
+  if (!context.has_option("j"))
+    return 1;
+  const std::string &text = context.options.at("j");
+  const double value = parse_number("j", text);
+  if (!(value >= 1 && value <= 64 && value == std::floor(value)))
+    throw InputError("-j: '" + text + "' is not a whole number of parallel runs from 1 to 64");
+  return static_cast<unsigned>(value);
+}
+
+CohesionSearchSettings parse_settings(const CommandContext &context, const CaseSetup &setup) {
+  CohesionSearchSettings s;
+  if (context.has_option("tolerance"))
+    s.absolute_tolerance_kPa = parse_number("tolerance", context.options.at("tolerance"));
+  if (context.has_option("relative-tolerance"))
+    s.relative_tolerance =
+        parse_number("relative-tolerance", context.options.at("relative-tolerance")) / 100;
+  if (!(s.absolute_tolerance_kPa > 0))
+    throw InputError("--tolerance must be > 0 kPa");
+  if (!(s.relative_tolerance >= 0 && s.relative_tolerance < 1))
+    throw InputError("--relative-tolerance must be in [0, 100) %");
+  // [C_avg, C_adm] brackets the collapse of a homogeneous ellipsoid (the case's DEEVE is then
+  // the body); for any other body the ends are checked by runs before bisecting.
+  s.analytic_bracket_rigorous = setup.system.shape.ellipsoid_semiaxes.has_value() &&
+                                setup.loads.core == loads::LoadParameters::CoreKind::none;
+  return s;
+}
+
+std::vector<CriticalCohesionRow> current_rows(const std::vector<double> &distances,
+                                              const std::vector<double> &average,
+                                              const std::vector<double> &admissible,
+                                              const std::vector<CohesionTrial> &trials,
+                                              const CohesionSearchSettings &settings) {
+  std::vector<CriticalCohesionRow> rows;
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    CriticalCohesionRow r;
+    r.distance_RM = distances[i];
+    r.average_kPa = average[i];
+    r.admissible_kPa = admissible[i];
+    r.collapse = collapse_bracket(trials, distances[i], average[i], admissible[i], settings);
+    r.onset = onset_bracket(trials, distances[i], r.collapse, settings);
+    rows.push_back(r);
   }
-  run_children(children, jobs);
-  std::vector<int> survived;
-  for (std::size_t i = 0; i < children.size(); ++i) {
-    const auto folder = children[i].log.parent_path();
-    if (children[i].exit_code != 0)
-      throw ComputationError("trial run " + folder.string() +
-                             " failed: " + last_line(children[i].log));
-    survived.push_back(survived_without_collapse(read_json_file(folder / "summary.json")) ? 1 : 0);
+  return rows;
+}
+
+void print_rows(const std::vector<CriticalCohesionRow> &rows,
+                const CohesionSearchSettings &settings) {
+  std::cout << "\n   d [R1]   C_crit collapse [kPa] (bracket)      C_crit onset [kPa] (bracket)"
+               "      Holsapple  admissible [kPa]\n";
+  for (const auto &r : rows) {
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "  %7.4f   %8.3f [%8.3f, %8.3f]   %8.3f [%8.3f, %8.3f]   %8.3f  %8.3f  %s%s\n",
+                  r.distance_RM, r.collapse.upper_kPa, r.collapse.lower_kPa, r.collapse.upper_kPa,
+                  r.onset.upper_kPa, r.onset.lower_kPa, r.onset.upper_kPa, r.average_kPa,
+                  r.admissible_kPa, bracket_status(r.collapse, settings).c_str(),
+                  bracket_status(r.onset, settings) == "converged"
+                      ? ""
+                      : (", onset " + bracket_status(r.onset, settings)).c_str());
+    std::cout << line;
   }
-  return survived;
 }
 } // namespace
 
@@ -79,17 +126,23 @@ public:
     return "least bulk cohesion that survives each distance (FEM bisection vs Holsapple)";
   }
   std::string description() const override {
-    return "For each distance of --distances (primary radii, default 2.2, 2.0, 1.9, 1.8, 1.7), "
-           "finds by "
-           "bisection on Material/Cohesion the least bulk cohesion with which the FEM run from "
-           "the start orbit reaches that distance without collapse. Each trial is a separate "
-           "`roche run` (the mesh is cached and shared). Writes critical-cohesion.csv and .json "
-           "with Holsapple's volume-averaged C_crit(d) beside it.";
+    return "For each distance of --distances (primary radii, default 2.3, 2.2, ..., 1.5) finds "
+           "the least bulk cohesion (Material/Cohesion) with which the FE body survives from the "
+           "start orbit to that distance (collapse), and the least with no FE onset before it, "
+           "beside the closed-form bounds of the case's DEEVE: Holsapple's volume average and "
+           "the admissible-field bound (5/2 of it), which bracket the collapse of an "
+           "ellipsoid. Each trial is one `roche run` to the smallest distance (or its "
+           "collapse), so it informs every distance; trials run -j at a time on one shared "
+           "mesh, bisecting in log C from the analytic bracket (checked by runs first for a "
+           "body that is not a homogeneous ellipsoid). A rerun reuses the finished trials in "
+           "<output>/trials. Writes critical-cohesion.csv, .json and .png.";
   }
   std::vector<OptionSpec> options() const override {
     return {{"distances", "D1,D2,...", "distances [primary radii]"},
-            {"tolerance", "KPA", "bisection tolerance on cohesion [kPa] (default 0.1)"},
-            {"j", "N", "distances solved at the same time (default 1)"}};
+            {"tolerance", "KPA", "absolute bisection tolerance on cohesion [kPa] (default 0.05)"},
+            {"relative-tolerance", "PCT",
+             "relative bisection tolerance on cohesion [%] (default 2); the looser one stops"},
+            {"j", "N", "trial runs at the same time (default 1)"}};
   }
   void declare_parameters(dealii::ParameterHandler &prm) const override {
     declare_case_parameters(prm);
@@ -105,77 +158,68 @@ int CriticalCohesionCommand::run(const CommandContext &context) const {
                                          system.material.cone().s};
   if (!(cone.k_per_cohesion > 0))
     throw InputError("critical-cohesion needs a cohesion-based cone (not native k, s)");
-  std::vector<double> distances = context.has_option("distances")
-                                      ? parse_distances(context.options.at("distances"))
-                                      : std::vector<double>{2.2, 2.0, 1.9, 1.8, 1.7};
-  const double tolerance_kPa =
-      context.has_option("tolerance") ? std::stod(context.options.at("tolerance")) : 0.1;
-  if (!(tolerance_kPa > 0))
-    throw InputError("--tolerance must be > 0 kPa");
-  unsigned jobs = context.has_option("j") ? std::stoul(context.options.at("j")) : 1;
+  const std::vector<double> distances =
+      context.has_option("distances")
+          ? parse_distances(context.options.at("distances"), setup.orbit.start_distance)
+          : std::vector<double>{2.3, 2.2, 2.1, 2.0, 1.9, 1.8, 1.7, 1.6, 1.5};
+  const CohesionSearchSettings settings = parse_settings(context, setup);
+  const unsigned jobs = parse_jobs(context);
 
-  auto trial_runs = [&](const std::vector<std::pair<double, double>> &trials) {
-    return run_trials(context, trials, jobs);
-  };
-
-  // Bisection, all distances in lockstep so -j runs them together.
-  const std::size_t n = distances.size();
-  std::vector<double> lo(n, 0.0), hi(n), holsapple(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    holsapple[i] = analytic::critical_cohesion(system.ellipsoid, cone, distances[i] * R) / 1e3;
-    hi[i] = std::max(1.0, 2.0 * holsapple[i]);
+  std::vector<double> average, admissible;
+  for (double d : distances) {
+    average.push_back(analytic::critical_cohesion(system.ellipsoid, cone, d * R) / 1e3);
+    admissible.push_back(analytic::admissible_critical_cohesion(system.ellipsoid, cone, d * R) /
+                         1e3);
   }
-  std::vector<std::pair<double, double>> trials;
-  for (std::size_t i = 0; i < n; ++i)
-    trials.emplace_back(distances[i], 0.0);
-  auto zero = trial_runs(trials);
-  std::vector<bool> done(n);
-  for (std::size_t i = 0; i < n; ++i)
-    done[i] = zero[i] == 1, hi[i] = zero[i] ? 0.0 : hi[i];
-  // Make sure hi survives (double it up to 10 times).
-  for (int k = 0; k < 10; ++k) {
-    trials.clear();
-    std::vector<std::size_t> which;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!done[i])
-        trials.emplace_back(distances[i], hi[i]), which.push_back(i);
-    if (trials.empty())
+  CohesionTrialRunner runner(context, distances.back(), jobs);
+  std::vector<CohesionTrial> trials = runner.finished();
+  if (!trials.empty())
+    std::cout << "critical-cohesion: reusing " << trials.size() << " finished trial runs in "
+              << runner.trials_folder().string() << std::endl;
+  const bool check_ends_first = !settings.analytic_bracket_rigorous;
+  for (int round = 1;; ++round) {
+    const auto rows = current_rows(distances, average, admissible, trials, settings);
+    std::vector<double> proposals;
+    std::vector<CohesionBracket> brackets;
+    for (const auto &r : rows) {
+      brackets.push_back(r.collapse);
+      brackets.push_back(r.onset);
+      if (const auto C = next_trial(r.collapse, settings, check_ends_first))
+        proposals.push_back(*C);
+      // The onset estimate is never rigorous: its ends are checked first.
+      if (const auto C = next_trial(r.onset, settings, true))
+        proposals.push_back(*C);
+    }
+    std::vector<double> done;
+    for (const auto &t : trials)
+      done.push_back(t.cohesion_kPa);
+    const auto chosen = choose_trials(proposals, brackets, done, jobs);
+    if (chosen.empty())
       break;
-    const auto s = trial_runs(trials);
-    bool all = true;
-    for (std::size_t t = 0; t < which.size(); ++t)
-      if (!s[t])
-        lo[which[t]] = hi[which[t]], hi[which[t]] *= 2, all = false;
-    if (all)
-      break;
-  }
-  for (;;) {
-    trials.clear();
-    std::vector<std::size_t> which;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!done[i] && hi[i] - lo[i] > tolerance_kPa)
-        trials.emplace_back(distances[i], 0.5 * (lo[i] + hi[i])), which.push_back(i);
-    if (trials.empty())
-      break;
-    const auto s = trial_runs(trials);
-    for (std::size_t t = 0; t < which.size(); ++t)
-      (s[t] ? hi : lo)[which[t]] = trials[t].second;
-    std::cout << "  bisection: " << which.size() << " distances still open" << std::endl;
+    std::cout << "  round " << round << ": trial runs at";
+    for (double C : chosen)
+      std::cout << " " << C;
+    std::cout << " kPa" << std::endl;
+    for (auto &t : runner.run(chosen))
+      trials.push_back(t);
   }
 
-  std::vector<CriticalCohesionRow> rows;
-  std::cout << "\n   d [R1]   C_crit FEM [kPa]   (bracket)        Holsapple C_crit [kPa]\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    char line[200];
-    std::snprintf(line, sizeof line, "  %7.4f   %10.3f   [%7.3f, %7.3f]   %10.3f\n", distances[i],
-                  hi[i], lo[i], hi[i], holsapple[i]);
-    std::cout << line;
-    rows.push_back({distances[i], lo[i], hi[i], holsapple[i]});
-  }
-  write_file_atomically(context.output_directory / "critical-cohesion.csv",
-                        critical_cohesion_csv(rows));
+  const auto rows = current_rows(distances, average, admissible, trials, settings);
+  print_rows(rows, settings);
+  double wall = 0;
+  for (const auto &t : trials)
+    wall += t.wall_s;
+  std::cout << "\n  " << trials.size() << " trial runs (" << runner.children_started()
+            << " started by this invocation), " << std::lround(wall) << " s of run wall time"
+            << std::endl;
+  const auto csv = context.output_directory / "critical-cohesion.csv";
+  write_file_atomically(csv, critical_cohesion_csv(rows, settings));
   write_json_file(context.output_directory / "critical-cohesion.json",
-                  critical_cohesion_summary(tolerance_kPa, rows));
+                  critical_cohesion_summary(settings, rows, trials, runner.children_started()));
+  if (setup.output.plots)
+    run_plot_script("critical_cohesion.py",
+                    {csv.string(), (context.output_directory / "critical-cohesion.png").string(),
+                     system.body.name});
   return 0;
 }
 

@@ -1,5 +1,6 @@
 // roche sweep <sweep.prm>: one case, many parameter values; each variant runs as its own roche
 // process, a failing variant is recorded and the others go on; table.csv collects them.
+#include "analytic/admissible_field_bound.h"
 #include "analytic/holsapple.h"
 #include "app/case_parameters.h"
 #include "app/case_setup.h"
@@ -59,13 +60,14 @@ expand_variants(const std::vector<std::vector<std::string>> &values, bool zip) {
   return variants;
 }
 
-/// holsapple-curve.csv: Holsapple's volume-averaged d_disrupt along the first swept parameter
-/// `name` over the range of its `values`, when they are numeric (else the header only).
+/// holsapple-curve.csv: Holsapple's volume-averaged d_disrupt (= d_bound_average) and the
+/// admissible-field bound d_bound_admissible along the first swept parameter `name` over the
+/// range of its `values`, when they are numeric (else the header only).
 std::string holsapple_curve(const std::filesystem::path &case_file,
                             const std::vector<std::string> &fixed, const std::string &name,
                             const std::vector<std::string> &values) {
   std::ostringstream curve;
-  curve << "value,d_disrupt_RM\n";
+  curve << "value,d_disrupt_RM,d_bound_admissible_RM\n";
   try {
     std::vector<double> numeric;
     for (const auto &v : values)
@@ -83,7 +85,10 @@ std::string holsapple_curve(const std::filesystem::path &case_file,
         const double R = system.primary.radius;
         const auto d = analytic::disruption_distance(
             system.ellipsoid, cone, system.material.cohesion, R + system.ellipsoid.a, 100 * R);
-        curve << value << "," << (d.distance ? std::to_string(*d.distance / R) : "") << "\n";
+        const auto adm = analytic::admissible_bound_distance(
+            system.ellipsoid, cone, system.material.cohesion, R + system.ellipsoid.a, 100 * R);
+        curve << value << "," << (d.distance ? std::to_string(*d.distance / R) : "") << ","
+              << (adm.distance ? std::to_string(*adm.distance / R) : "") << "\n";
       } catch (const InputError &) {
         // An impossible value (the sweep records that variant as failed): no curve point.
       }

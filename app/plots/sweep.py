@@ -1,5 +1,6 @@
 """d_onset and d_collapse of every sweep variant against the first swept parameter, with the
-Holsapple volume-averaged d_disrupt curve.
+Holsapple volume-averaged d_disrupt curve (= d_bound_average) and the admissible-field bound
+d_bound_admissible: for the ellipsoid the collapse lies between them (docs/theory.md).
 
 usage: sweep.py TABLE_CSV HOLSAPPLE_CSV OUT_PNG PARAMETER_NAME
 """
@@ -37,10 +38,15 @@ def main():
     for xi in failed:
         ax.axvline(xi, color="r", lw=0.8, ls=":")
     with open(curve_csv) as f:
-        curve = [(number(r["value"]), number(r["d_disrupt_RM"])) for r in csv.DictReader(f)]
-    curve = [c for c in curve if c[0] is not None and c[1] is not None]
-    if curve:
-        ax.plot(*zip(*curve), "k-", lw=1.2, label="Holsapple d$_\\mathrm{disrupt}$")
+        curve_rows = list(csv.DictReader(f))
+    for key, style, label in (("d_disrupt_RM", "k-", "Holsapple d$_\\mathrm{disrupt}$ "
+                               "(no equilibrium closer)"),
+                              ("d_bound_admissible_RM", "k--", "admissible-field bound "
+                               "(safe farther out)")):
+        curve = [(number(r["value"]), number(r.get(key))) for r in curve_rows]
+        curve = [c for c in curve if c[0] is not None and c[1] is not None]
+        if curve:
+            ax.plot(*zip(*curve), style, lw=1.2, label=label)
     ax.set_xlabel(parameter)
     ax.set_ylabel("orbital distance [primary radii]")
     ax.set_title("Sweep: %d variants%s" % (len(rows), ", %d failed (red)" % len(failed)

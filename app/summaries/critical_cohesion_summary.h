@@ -1,6 +1,9 @@
 #pragma once
 // critical-cohesion.csv and .json of `roche critical-cohesion`: per distance the least bulk
-// cohesion the FEM body survives (bisection bracket) beside Holsapple's C_crit(d).
+// cohesion the FE body survives (collapse) and the least with no FE onset before it, each with
+// its bracket, beside the two closed-form bounds of the case's DEEVE (Holsapple's volume
+// average and the admissible-field bound, docs/theory.md#admissible-field-bound).
+#include "app/critical_cohesion_search.h"
 #include "app/json.h"
 
 #include <string>
@@ -10,12 +13,23 @@ namespace roche::app {
 
 struct CriticalCohesionRow {
   double distance_RM = 0;
-  double lower_kPa = 0;     ///< highest cohesion found to collapse
-  double upper_kPa = 0;     ///< lowest cohesion found to survive: C_crit of the FEM
-  double holsapple_kPa = 0; ///< volume-averaged C_crit(d)
+  CohesionBracket collapse;  ///< FE collapse: C_crit = upper_kPa
+  CohesionBracket onset;     ///< FE onset: C_onset = upper_kPa
+  double average_kPa = 0;    ///< Holsapple's volume-averaged C_crit(d) of the DEEVE
+  double admissible_kPa = 0; ///< admissible-field bound, (5/2) average_kPa
 };
 
-std::string critical_cohesion_csv(const std::vector<CriticalCohesionRow> &rows);
-Json critical_cohesion_summary(double tolerance_kPa, const std::vector<CriticalCohesionRow> &rows);
+/// "converged", or why not: "estimated upper end", "estimated lower end", "open",
+/// "non-monotone" (a run failed above the least cohesion that passed).
+std::string bracket_status(const CohesionBracket &bracket, const CohesionSearchSettings &settings);
+
+std::string critical_cohesion_csv(const std::vector<CriticalCohesionRow> &rows,
+                                  const CohesionSearchSettings &settings);
+
+/// The rows, the settings, and the cost: the trials (cohesion, collapse, onset, wall time) and
+/// how many child runs this invocation started.
+Json critical_cohesion_summary(const CohesionSearchSettings &settings,
+                               const std::vector<CriticalCohesionRow> &rows,
+                               const std::vector<CohesionTrial> &trials, int children_started);
 
 } // namespace roche::app

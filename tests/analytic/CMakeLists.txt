@@ -1,6 +1,7 @@
 roche_add_gtest(test_analytic
   SOURCES test_shape_integrals.cc test_roche_limits.cc test_holsapple.cc
-  LIBS roche_analytic roche_materials
+          test_admissible_field_bound.cc
+  LIBS roche_analytic roche_materials roche_loads
   DEALII
   LABELS analytic)
 

@@ -132,29 +132,43 @@ TEST(SweepTable, OneRowPerVariantFromItsSummary) {
   EXPECT_EQ(sweep_summary_file("dem"), "dem-summary.json");
 }
 
-TEST(CriticalCohesionSummary, RowsWithTheirBracket) {
-  const std::vector<CriticalCohesionRow> rows = {{2.2, 0.0, 0.1, 0.05}, {1.8, 1.5, 1.6, 2.25}};
-  EXPECT_EQ(critical_cohesion_csv(rows),
-            "d_RM,C_crit_FEM_kPa,C_crit_FEM_lower_kPa,"
-            "C_crit_Holsapple_kPa\n2.2,0.1,0,0.05\n1.8,1.6,1.5,2.25\n");
-  const Json j = critical_cohesion_summary(0.1, rows);
-  EXPECT_EQ(to_text(j), "{\n"
-                        "  \"tolerance_kPa\": 0.1,\n"
-                        "  \"rows\": [\n"
-                        "    {\n"
-                        "      \"d_RM\": 2.2,\n"
-                        "      \"C_crit_FEM_kPa\": 0.1,\n"
-                        "      \"C_crit_FEM_bracket_kPa\": [0, 0.1],\n"
-                        "      \"C_crit_Holsapple_kPa\": 0.05\n"
-                        "    },\n"
-                        "    {\n"
-                        "      \"d_RM\": 1.8,\n"
-                        "      \"C_crit_FEM_kPa\": 1.6,\n"
-                        "      \"C_crit_FEM_bracket_kPa\": [1.5, 1.6],\n"
-                        "      \"C_crit_Holsapple_kPa\": 2.25\n"
-                        "    }\n"
-                        "  ]\n"
-                        "}\n");
+TEST(CriticalCohesionSummary, RowsWithTheirBrackets) {
+  // One row per distance: each FE value is the upper end of its bracket, with its status;
+  // the closed-form bounds beside them.
+  CohesionSearchSettings settings;
+  settings.absolute_tolerance_kPa = 0.1;
+  settings.relative_tolerance = 0;
+  CriticalCohesionRow a;
+  a.distance_RM = 2.2;
+  a.collapse = {0.0, 0.05, true, true};
+  a.onset = {0.5, 1.5, true, false};
+  a.average_kPa = 0;
+  a.admissible_kPa = 0;
+  CriticalCohesionRow b;
+  b.distance_RM = 1.8;
+  b.collapse = {1.5, 1.6, true, true};
+  b.onset = {2.0, 3.0, true, true};
+  b.average_kPa = 1.2;
+  b.admissible_kPa = 3;
+  EXPECT_EQ(critical_cohesion_csv({a, b}, settings),
+            "d_RM,C_crit_collapse_kPa,C_crit_collapse_lower_kPa,C_crit_onset_kPa,"
+            "C_crit_onset_lower_kPa,C_crit_average_kPa,C_crit_admissible_kPa,collapse_status,"
+            "onset_status\n"
+            "2.2,0.05,0,1.5,0.5,0,0,converged,estimated upper end\n"
+            "1.8,1.6,1.5,3,2,1.2,3,converged,open\n");
+  CohesionTrial t;
+  t.cohesion_kPa = 1.6;
+  t.end_RM = 1.8;
+  t.collapse_RM = 1.75;
+  t.wall_s = 12;
+  const Json j = critical_cohesion_summary(settings, {a, b}, {t}, 1);
+  EXPECT_EQ(j.at("rows").at(1).at("collapse").at("bracket_kPa"), Json::parse("[1.5, 1.6]"));
+  EXPECT_EQ(j.at("rows").at(0).at("onset").at("status"), "estimated upper end");
+  EXPECT_EQ(j.at("rows").at(1).at("C_crit_admissible_kPa"), 3.0);
+  EXPECT_EQ(j.at("n_trials"), 1);
+  EXPECT_EQ(j.at("n_children_started"), 1);
+  EXPECT_EQ(j.at("trials_wall_s"), 12.0);
+  EXPECT_EQ(j.at("trials").at(0).at("d_onset_RM"), Json());
 }
 
 } // namespace
