@@ -5,7 +5,9 @@
 // a run. Every child runs from the start orbit to the smallest distance asked (or to its
 // collapse), so one run informs every distance: that is what makes the search cheap. Assumes
 // that a larger cohesion never fails earlier (collapse and onset move inward with C).
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -66,13 +68,44 @@ CohesionBracket onset_bracket(const std::vector<CohesionTrial> &trials, double d
 std::optional<double> next_trial(const CohesionBracket &bracket,
                                  const CohesionSearchSettings &settings, bool check_ends_first);
 
-/// Up to `count` distinct cohesions [kPa] among `proposals`, those inside the most `brackets`
-/// first (a run informs every bracket whose interval holds its cohesion), none already in `done`.
+/// Up to `count` distinct cohesions [kPa] to run next, none in `done`: among the `proposals`
+/// (one per open bracket) and the log-midpoints of where two open `brackets` overlap, greedily
+/// the one that narrows the open brackets most in the worst case (a run informs every bracket
+/// whose interval holds its cohesion), then the best among the brackets it does not inform.
 std::vector<double> choose_trials(const std::vector<double> &proposals,
                                   const std::vector<CohesionBracket> &brackets,
                                   const std::vector<double> &done, unsigned count);
 
 /// A cohesion rounded to the 6 significant digits its trial folder is named with.
 double trial_cohesion(double kPa);
+
+/// One distance of the result: the two FE brackets beside the closed-form bounds of the DEEVE.
+struct CriticalCohesionRow {
+  double distance_RM = 0;
+  CohesionBracket collapse;  ///< FE collapse: C_crit = upper_kPa
+  CohesionBracket onset;     ///< FE onset: C_onset = upper_kPa
+  double average_kPa = 0;    ///< Holsapple's volume-averaged C_crit(d) of the DEEVE
+  double admissible_kPa = 0; ///< admissible-field bound, (5/2) average_kPa
+};
+
+/// The rows at `distances` [primary radii] from the trials so far, with the analytic bounds
+/// average_kPa[i] <= admissible_kPa[i] at distances[i].
+std::vector<CriticalCohesionRow> critical_cohesion_rows(const std::vector<double> &distances,
+                                                        const std::vector<double> &average_kPa,
+                                                        const std::vector<double> &admissible_kPa,
+                                                        const std::vector<CohesionTrial> &trials,
+                                                        const CohesionSearchSettings &settings);
+
+/// Runs the trials at the given cohesions [kPa] and returns what they found, in order.
+using CohesionTrialRun = std::function<std::vector<CohesionTrial>(const std::vector<double> &)>;
+
+/// The search: rounds of at most `jobs` trials (the cohesions that inform the most open
+/// brackets) appended to `trials`, until every bracket has converged or no new run can narrow
+/// one. Prints one line per round to `log`. Returns the rows of the final state.
+std::vector<CriticalCohesionRow> search_critical_cohesion(
+    const std::vector<double> &distances, const std::vector<double> &average_kPa,
+    const std::vector<double> &admissible_kPa, const CohesionSearchSettings &settings,
+    unsigned jobs, std::vector<CohesionTrial> &trials, const CohesionTrialRun &run,
+    std::ostream &log);
 
 } // namespace roche::app

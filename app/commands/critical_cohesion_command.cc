@@ -82,24 +82,6 @@ CohesionSearchSettings parse_settings(const CommandContext &context, const CaseS
   return s;
 }
 
-std::vector<CriticalCohesionRow> current_rows(const std::vector<double> &distances,
-                                              const std::vector<double> &average,
-                                              const std::vector<double> &admissible,
-                                              const std::vector<CohesionTrial> &trials,
-                                              const CohesionSearchSettings &settings) {
-  std::vector<CriticalCohesionRow> rows;
-  for (std::size_t i = 0; i < distances.size(); ++i) {
-    CriticalCohesionRow r;
-    r.distance_RM = distances[i];
-    r.average_kPa = average[i];
-    r.admissible_kPa = admissible[i];
-    r.collapse = collapse_bracket(trials, distances[i], average[i], admissible[i], settings);
-    r.onset = onset_bracket(trials, distances[i], r.collapse, settings);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
 void print_rows(const std::vector<CriticalCohesionRow> &rows,
                 const CohesionSearchSettings &settings) {
   std::cout << "\n   d [R1]   C_crit collapse [kPa] (bracket)      C_crit onset [kPa] (bracket)"
@@ -176,35 +158,9 @@ int CriticalCohesionCommand::run(const CommandContext &context) const {
   if (!trials.empty())
     std::cout << "critical-cohesion: reusing " << trials.size() << " finished trial runs in "
               << runner.trials_folder().string() << std::endl;
-  const bool check_ends_first = !settings.analytic_bracket_rigorous;
-  for (int round = 1;; ++round) {
-    const auto rows = current_rows(distances, average, admissible, trials, settings);
-    std::vector<double> proposals;
-    std::vector<CohesionBracket> brackets;
-    for (const auto &r : rows) {
-      brackets.push_back(r.collapse);
-      brackets.push_back(r.onset);
-      if (const auto C = next_trial(r.collapse, settings, check_ends_first))
-        proposals.push_back(*C);
-      // The onset estimate is never rigorous: its ends are checked first.
-      if (const auto C = next_trial(r.onset, settings, true))
-        proposals.push_back(*C);
-    }
-    std::vector<double> done;
-    for (const auto &t : trials)
-      done.push_back(t.cohesion_kPa);
-    const auto chosen = choose_trials(proposals, brackets, done, jobs);
-    if (chosen.empty())
-      break;
-    std::cout << "  round " << round << ": trial runs at";
-    for (double C : chosen)
-      std::cout << " " << C;
-    std::cout << " kPa" << std::endl;
-    for (auto &t : runner.run(chosen))
-      trials.push_back(t);
-  }
-
-  const auto rows = current_rows(distances, average, admissible, trials, settings);
+  const auto rows = search_critical_cohesion(
+      distances, average, admissible, settings, jobs, trials,
+      [&](const std::vector<double> &C) { return runner.run(C); }, std::cout);
   print_rows(rows, settings);
   double wall = 0;
   for (const auto &t : trials)

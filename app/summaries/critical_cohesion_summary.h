@@ -11,14 +11,6 @@
 
 namespace roche::app {
 
-struct CriticalCohesionRow {
-  double distance_RM = 0;
-  CohesionBracket collapse;  ///< FE collapse: C_crit = upper_kPa
-  CohesionBracket onset;     ///< FE onset: C_onset = upper_kPa
-  double average_kPa = 0;    ///< Holsapple's volume-averaged C_crit(d) of the DEEVE
-  double admissible_kPa = 0; ///< admissible-field bound, (5/2) average_kPa
-};
-
 /// "converged", or why not: "estimated upper end", "estimated lower end", "open",
 /// "non-monotone" (a run failed above the least cohesion that passed).
 std::string bracket_status(const CohesionBracket &bracket, const CohesionSearchSettings &settings);

@@ -136,7 +136,7 @@ TEST(CriticalCohesionSummary, RowsWithTheirBrackets) {
   // One row per distance: each FE value is the upper end of its bracket, with its status;
   // the closed-form bounds beside them.
   CohesionSearchSettings settings;
-  settings.absolute_tolerance_kPa = 0.1;
+  settings.absolute_tolerance_kPa = 0.05;
   settings.relative_tolerance = 0;
   CriticalCohesionRow a;
   a.distance_RM = 2.2;
@@ -155,7 +155,7 @@ TEST(CriticalCohesionSummary, RowsWithTheirBrackets) {
             "C_crit_onset_lower_kPa,C_crit_average_kPa,C_crit_admissible_kPa,collapse_status,"
             "onset_status\n"
             "2.2,0.05,0,1.5,0.5,0,0,converged,estimated upper end\n"
-            "1.8,1.6,1.5,3,2,1.2,3,converged,open\n");
+            "1.8,1.6,1.5,3,2,1.2,3,open,open\n");
   CohesionTrial t;
   t.cohesion_kPa = 1.6;
   t.end_RM = 1.8;
