@@ -63,12 +63,13 @@ void CohesionTrialRunner::prepare_shared_mesh() {
   // from process to process, docs/mesh.md).
   std::filesystem::create_directories(trials_folder());
   ChildRun mesh;
-  mesh.arguments = {"mesh", "--output", context_.output_directory.string(), "--set",
+  mesh.arguments = {"mesh", "--output", (trials_folder() / "mesh").string(), "--set",
                     "Output/Plots=false"};
   for (const auto &o : context_.overrides)
     mesh.arguments.insert(mesh.arguments.end(), {"--set", o});
   mesh.arguments.push_back(std::filesystem::absolute(context_.parameter_file).string());
-  mesh.log = trials_folder() / "mesh-log.txt";
+  std::filesystem::create_directories(trials_folder() / "mesh");
+  mesh.log = trials_folder() / "mesh" / "log.txt";
   std::vector<ChildRun> children = {mesh};
   run_children(children, 1);
   if (children.front().exit_code != 0)
@@ -110,7 +111,7 @@ std::vector<CohesionTrial> CohesionTrialRunner::finished() const {
 
 std::vector<CohesionTrial> CohesionTrialRunner::run(const std::vector<double> &cohesions_kPa) {
   prepare_shared_mesh();
-  const auto shared_cache = std::filesystem::absolute(context_.output_directory / "mesh-cache");
+  const auto shared_cache = std::filesystem::absolute(trials_folder() / "mesh" / "mesh-cache");
   std::vector<ChildRun> children;
   for (double kPa : cohesions_kPa) {
     const auto folder = folder_of(trials_folder(), kPa);

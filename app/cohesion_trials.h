@@ -1,9 +1,9 @@
 #pragma once
 // The child runs of `roche critical-cohesion`: one `roche run` per cohesion, from the start
 // orbit to the smallest distance asked (or its collapse), in <output>/trials/C<value>kPa/, all
-// on one mesh (built once into <output>/mesh-cache and linked into every trial folder). A
-// finished trial leaves trial.json with the key of its inputs; a rerun with the same inputs
-// reuses it instead of running it again.
+// on one mesh (built once by `roche mesh` in <output>/trials/mesh and linked into every trial
+// folder). A finished trial leaves trial.json with the key of its inputs; a rerun with the same
+// inputs reuses it instead of running it again.
 #include "app/command.h"
 #include "app/critical_cohesion_search.h"
 #include "app/json.h"

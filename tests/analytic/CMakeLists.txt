@@ -9,7 +9,7 @@ roche_add_gtest(test_analytic
 # Debian's Python with numpy (check_analytic_cli.py): analytic.json keys and values, d_disrupt
 # null with a reason, the default output folder, the 200 x 200 map's values, the map PNGs,
 # print-parameters with allowed values, one-line errors naming file:line or the --set.
-foreach(_check json_values no_root default_output map_values map_png print_parameters
+foreach(_check json_values bounds no_root default_output map_values map_png print_parameters
         error_locations)
   add_test(NAME analytic_cli.${_check}
            COMMAND ${ROCHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analytic_cli.py

@@ -2,8 +2,8 @@
 against closed forms recomputed here, independently of the C++ code (standard library + numpy).
 
 usage: check_analytic_cli.py --roche BIN --source DIR --workdir DIR CHECK
-CHECK: json_values | no_root | default_output | map_values | map_png | print_parameters |
-       error_locations
+CHECK: json_values | bounds | no_root | default_output | map_values | map_png |
+       print_parameters | error_locations
 Exits 1 with one line per failed assertion.
 """
 import argparse
@@ -20,7 +20,8 @@ import numpy as np
 G = 6.67430e-11
 ELLIPSOID = "cases/phobos-ellipsoid/phobos-ellipsoid.prm"
 REQUIRED_KEYS = ["d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM", "d_strip_RM", "d_strip_full_RM",
-                 "d_disrupt_RM", "deeve_km", "A", "inputs"]
+                 "d_disrupt_RM", "d_bound_average_RM", "d_bound_admissible_RM", "deeve_km", "A",
+                 "inputs"]
 failures = []
 
 
@@ -98,20 +99,23 @@ def independent_limits(GM, R, rho2, a, b, c, C, phi_deg):
     k = 6 * C * math.cos(phi) / (math.sqrt(3) * (3 - math.sin(phi)))
     s = 2 * math.sin(phi) / (math.sqrt(3) * (3 - math.sin(phi)))
 
-    def excess(d):  # Holsapple (2008) Eq. 13 as in the paper, then Drucker-Prager
+    def excess(d, scale=1.0):  # Holsapple (2008) Eq. 13 as in the paper, then Drucker-Prager
         w2, tide, self = G * (M1 + M2) / d ** 3, GM / d ** 3, 2 * math.pi * rho2 ** 2 * G
         sx = (rho2 * w2 - self * A[0] + 2 * rho2 * tide) * a * a / 5
         sy = (rho2 * w2 - self * A[1] - rho2 * tide) * b * b / 5
         sz = (-self * A[2] - rho2 * tide) * c * c / 5
         J2 = ((sx - sy) ** 2 + (sy - sz) ** 2 + (sz - sx) ** 2) / 6
-        return math.sqrt(J2) + s * (sx + sy + sz) - k
+        # scale 5/2: the centre of the admissible field (5/2) sigma_bar (1 - sum x_i^2/a_i^2)
+        return scale * (math.sqrt(J2) + s * (sx + sy + sz)) - k
     # Dense scan inward from 100 R1 (the excess is convex in d^-3: one sign change at most).
     ds = np.geomspace(100 * R, R + a, 4000)
-    out["d_disrupt_RM"] = None
-    for hi, lo in zip(ds[:-1], ds[1:]):
-        if excess(hi) < 0 <= excess(lo):
-            out["d_disrupt_RM"] = bisect(excess, lo, hi) / R
-            break
+    for key, scale in (("d_disrupt_RM", 1.0), ("d_bound_admissible_RM", 2.5)):
+        out[key] = None
+        f = lambda d: excess(d, scale)  # noqa: E731
+        for hi, lo in zip(ds[:-1], ds[1:]):
+            if f(hi) < 0 <= f(lo):
+                out[key] = bisect(f, lo, hi) / R
+                break
     return out
 
 
@@ -144,6 +148,41 @@ def check_json_values(options):
     expected = independent_limits(4.282837e13, 3389.5e3, 2000, 20e3, 12e3, 8e3, 400.0, 30)
     for key in ["d_rrl_RM", "d_strip_RM", "d_strip_full_RM", "d_disrupt_RM"]:
         close(data.get(key), expected[key], 1e-8, "(20, 12, 8) km: " + key)
+
+
+def check_bounds(options):
+    # The limit-analysis bracket of the ellipsoid (docs/theory.md#admissible-field-bound): both
+    # keys, d_bound_average = d_disrupt, d_bound_admissible against the paper's stresses scaled
+    # by 5/2 (1e-8), the two equal without cohesion and ordered with it, and C_crit of the
+    # admissible field = 5/2 of Holsapple's at every Orbit distance.
+    previous = None
+    for C in (0.0, 0.4, 4.0, 40.0):
+        out = os.path.join(options.workdir, f"C{C:g}")
+        run = roche(options, ["analytic", "--output", out, "--set",
+                              f"Material/Cohesion (kPa)={C:g}", ELLIPSOID])
+        data = json.load(open(os.path.join(out, "analytic.json")))
+        for key in ("d_bound_average_RM", "d_bound_admissible_RM"):
+            check(isinstance(data.get(key), float), f"C = {C:g} kPa: analytic.json {key} = "
+                  f"{data.get(key)}")
+            check(key.replace("_RM", "") in run.stdout, f"the table does not print {key}")
+        if not all(isinstance(data.get(k), float)
+                   for k in ("d_bound_average_RM", "d_bound_admissible_RM")):
+            continue
+        lower, upper = data["d_bound_average_RM"], data["d_bound_admissible_RM"]
+        check(lower == data["d_disrupt_RM"], f"C = {C:g}: d_bound_average != d_disrupt")
+        expected = independent_limits(4.282837e13, 3389.5e3, 1861, 12.95e3, 11.30e3, 9.16e3,
+                                      C * 1e3, 35)
+        close(upper, expected["d_bound_admissible_RM"], 1e-8, f"C = {C:g} kPa: d_bound_admissible")
+        if C == 0:
+            close(upper, lower, 1e-10, "C = 0: d_bound_admissible vs d_bound_average")
+        else:
+            check(lower < upper, f"C = {C:g} kPa: bounds not ordered: {lower} >= {upper}")
+        if previous:
+            check(upper < previous, f"C = {C:g} kPa: d_bound_admissible does not fall with C")
+        previous = upper
+        for row in data["critical_cohesion"]:
+            close(row["C_crit_admissible_kPa"], 2.5 * row["C_crit_kPa"], 1e-9,
+                  f"C_crit_admissible at {row['d_RM']} R_M")
 
 
 def check_no_root(options):

@@ -17,3 +17,25 @@ roche_add_cli_test(run_error_end_beyond_start EXPECT_ERROR "Orbit/End distance"
                    ARGS run --set "Orbit/End distance (primary radii)=3" cases/phobos/phobos.prm)
 roche_add_cli_test(run_error_resume_without_checkpoint EXPECT_ERROR "--resume: no checkpoint"
                    ARGS run --resume cases/phobos-ellipsoid/phobos-ellipsoid.prm)
+
+# The limit-analysis bracket of the ellipsoid against the FE collapse at 4 and 40 kPa, and
+# `roche critical-cohesion` on the 4 km DEEVE at one distance (tests/run/check_bounds.py).
+foreach(_check collapse_within_bounds critical_cohesion_deeve)
+  add_test(NAME run.${_check}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bounds.py
+                   $<TARGET_FILE:roche> ${_check} ${PROJECT_BINARY_DIR}/tests/run-output/${_check}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(run.${_check} PROPERTIES LABELS "run" TIMEOUT 600)
+endforeach()
+
+# critical-cohesion: bad options fail before any run, with one line naming the option.
+roche_add_cli_test(critical_cohesion_error_distance_text EXPECT_ERROR "--distances: 'two'"
+                   ARGS critical-cohesion --distances 1.8,two
+                        cases/phobos-ellipsoid/phobos-ellipsoid.prm)
+roche_add_cli_test(critical_cohesion_error_distance_range EXPECT_ERROR "--distances: 3.5"
+                   ARGS critical-cohesion --distances 3.5
+                        cases/phobos-ellipsoid/phobos-ellipsoid.prm)
+roche_add_cli_test(critical_cohesion_error_jobs EXPECT_ERROR "-j: '0'"
+                   ARGS critical-cohesion -j 0 cases/phobos-ellipsoid/phobos-ellipsoid.prm)
+roche_add_cli_test(critical_cohesion_error_jobs_text EXPECT_ERROR "-j: 'two'"
+                   ARGS critical-cohesion -j two cases/phobos-ellipsoid/phobos-ellipsoid.prm)
