@@ -152,8 +152,14 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
   if (d_admissible != limits.end() && d_admissible->is_null() &&
       admissible_status != limits.end() && admissible_status->is_string())
     out << "  d_bound_admissible: " << admissible_status->get<std::string>() << "\n";
-  out << "  collapse bracket (ellipsoid, quadrupole tide, associated flow): d_bound_average <= "
-         "d_collapse <= d_bound_admissible\n";
+  // The bracket is a theorem for the homogeneous ellipsoid only
+  // (docs/theory.md#limit-analysis-bracket).
+  if (system.shape.ellipsoid_semiaxes)
+    out << "  collapse bracket (ellipsoid, quadrupole tide, associated flow): d_bound_average <= "
+           "d_collapse <= d_bound_admissible\n";
+  else
+    out << "  d_bound_*: the collapse bracket of the DEEVE (quadrupole tide, associated flow), not "
+           "a bound for this shape\n";
 }
 
 } // namespace roche::app

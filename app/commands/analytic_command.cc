@@ -19,7 +19,9 @@ public:
            "DEEVE of its shape model): the classic rigid Roche limit, the rigid limit with "
            "rotation, the fluid Roche limit, the second-order rigid-body limit d_strip (closed "
            "form and full balance), the Holsapple volume-averaged Drucker-Prager disruption "
-           "distance d_disrupt and the critical cohesion C_crit(d) at the Orbit distances. "
+           "distance d_disrupt, the admissible-field (lower-bound theorem) distance "
+           "d_bound_admissible that with d_bound_average = d_disrupt brackets the collapse of "
+           "the ellipsoid, and the critical cohesions C_crit(d) of both at the Orbit distances. "
            "Prints a table and writes analytic.json (distances in primary radii).";
   }
   void declare_parameters(dealii::ParameterHandler &prm) const override {
