@@ -22,7 +22,8 @@
 namespace roche::app {
 
 namespace {
-double parse_number(const std::string &option, const std::string &text) {
+/// `text` as a number, else an error naming `flag` (as typed: "--distances", "-j").
+double parse_number(const std::string &flag, const std::string &text) {
   std::size_t used = 0;
   double value = 0;
   try {
@@ -32,7 +33,7 @@ double parse_number(const std::string &option, const std::string &text) {
   }
   if (used == 0 || text.find_first_not_of(" \t", used) != std::string::npos ||
       !std::isfinite(value))
-    throw InputError("--" + option + ": '" + text + "' is not a number");
+    throw InputError(flag + ": '" + text + "' is not a number");
   return value;
 }
 
@@ -40,7 +41,7 @@ std::vector<double> parse_distances(const std::string &text, double start_RM) {
   std::vector<double> d;
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
-    const double value = parse_number("distances", item);
+    const double value = parse_number("--distances", item);
     if (!(value > 1.0 && value < start_RM))
       throw InputError("--distances: " + item +
                        " is not between 1 primary radius and the start distance " +
@@ -58,7 +59,7 @@ unsigned parse_jobs(const CommandContext &context) {
   if (!context.has_option("j"))
     return 1;
   const std::string &text = context.options.at("j");
-  const double value = parse_number("j", text);
+  const double value = parse_number("-j", text);
   if (!(value >= 1 && value <= 64 && value == std::floor(value)))
     throw InputError("-j: '" + text + "' is not a whole number of parallel runs from 1 to 64");
   return static_cast<unsigned>(value);
@@ -67,10 +68,10 @@ unsigned parse_jobs(const CommandContext &context) {
 CohesionSearchSettings parse_settings(const CommandContext &context, const CaseSetup &setup) {
   CohesionSearchSettings s;
   if (context.has_option("tolerance"))
-    s.absolute_tolerance_kPa = parse_number("tolerance", context.options.at("tolerance"));
+    s.absolute_tolerance_kPa = parse_number("--tolerance", context.options.at("tolerance"));
   if (context.has_option("relative-tolerance"))
     s.relative_tolerance =
-        parse_number("relative-tolerance", context.options.at("relative-tolerance")) / 100;
+        parse_number("--relative-tolerance", context.options.at("relative-tolerance")) / 100;
   if (!(s.absolute_tolerance_kPa > 0))
     throw InputError("--tolerance must be > 0 kPa");
   if (!(s.relative_tolerance >= 0 && s.relative_tolerance < 1))
