@@ -25,9 +25,10 @@ def main():
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=150)
     ax.fill_between(d, column(rows, "C_crit_average_kPa"), column(rows, "C_crit_admissible_kPa"),
                     color="0.85", label="limit-analysis bracket of the DEEVE")
-    ax.plot(d, column(rows, "C_crit_average_kPa"), "k-", lw=1.2,
+    # Markers too, so that a single distance shows its bounds.
+    ax.plot(d, column(rows, "C_crit_average_kPa"), "k-", marker="_", ms=10, lw=1.2,
             label="Holsapple volume average (no equilibrium below)")
-    ax.plot(d, column(rows, "C_crit_admissible_kPa"), "k--", lw=1.2,
+    ax.plot(d, column(rows, "C_crit_admissible_kPa"), "k--", marker="_", ms=10, lw=1.2,
             label="admissible-field bound (safe above)")
     for key, label, marker, colour in (("collapse", "FE collapse", "s", "C0"),
                                        ("onset", "FE onset", "o", "C3")):
