@@ -10,7 +10,9 @@ add_library(roche_app STATIC
   case_setup.cc
   case_system.cc
   coarse_mesh_run.cc
+  cohesion_trials.cc
   command.cc
+  critical_cohesion_search.cc
   finite_element_model.cc
   json.cc
   lift_off_search.cc

@@ -119,6 +119,9 @@ Json run_summary(const RunRecord &r) {
   for (const char *key : {"d_strip_RM", "d_disrupt_RM", "d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM",
                           "d_strip_full_RM"})
     summary[key] = r.limits->at(key);
+  // The limit-analysis bracket of the DEEVE (docs/theory.md#admissible-field-bound).
+  for (const char *key : {"d_bound_average_RM", "d_bound_admissible_RM"})
+    summary[key] = r.limits->contains(key) ? r.limits->at(key) : Json();
   summary["d_lift_RM"] = optional_RM(lift.distance, R);
   summary["d_lift_status"] = lift.explanation();
   summary["lift_point_body_km"] =
