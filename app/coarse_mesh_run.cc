@@ -3,16 +3,18 @@
 #include "app/subprocess_runner.h"
 #include "base/errors.h"
 
+#include <cctype>
 #include <chrono>
-#include <cstdio>
 #include <thread>
 
 namespace roche::app {
 
 namespace {
+/// A parameter value as every summary writes numbers (10 significant digits).
 std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", x);
+  std::string text = to_text(Json(x)); // ends in a newline
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.pop_back();
   return text;
 }
 } // namespace

@@ -25,6 +25,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -288,7 +289,11 @@ int RunCommand::run(const CommandContext &context) const {
            << "), R1:";
     for (const char *name : {"onset", "yield", "collapse"}) {
       const Json &e = summary[std::string("d_") + name + "_error_RM"];
-      errors << "  d_" << name << " +- " << (e.is_number() ? to_text(e) : std::string("-"));
+      errors << "  d_" << name << " +- ";
+      if (e.is_number())
+        errors << std::setprecision(4) << e.get<double>();
+      else
+        errors << "-";
     }
     screen.say(errors.str());
     write_json_file(dir / "summary.json", summary);

@@ -13,8 +13,9 @@ SECTION_HALF_WIDTH_KM
 SURFACE_OBJ  optional closed surface of the body (Wavefront OBJ in km, "v x y z" and
              "f i j k" lines, 1-based, outward orientation).
 MARK         optional "x,y,z" [km]: where failure starts (the first yield below the onset
-             skin, summary.json yield_point); drawn as a star in every panel, and the points at
-             yield within each section's slab (the onset region) are outlined as small dots.
+             skin, summary.json yield_point); drawn as a star in every surface view and in the
+             sections whose slab holds it, and the points at yield within each section's slab
+             (the onset region) are drawn as small dots.
 
 The figure has two rows, accumulated plastic strain (top) and Drucker-Prager utilisation
 sqrt(J2)/(k - s I1) (bottom), each with six panels: the body seen from the +z spin pole, from
@@ -400,8 +401,12 @@ def main():
                 ax.scatter(xyz[yielding, u], xyz[yielding, v], s=1.5, c="k", linewidths=0,
                            alpha=0.5)
         if mark is not None:
-            planes = [(view[1], view[2]) for view in VIEWS] + [(sec[1], sec[2]) for sec in SECTIONS]
-            for ax, (u, v) in zip(axes[row, :], planes):
+            # Every surface view shows it; a section only when the point lies in its slab.
+            planes = [(view[1], view[2], None) for view in VIEWS]
+            planes += [(sec[1], sec[2], sec[3]) for sec in SECTIONS]
+            for ax, (u, v, normal) in zip(axes[row, :], planes):
+                if normal is not None and abs(mark[normal]) > half_width:
+                    continue
                 ax.plot(mark[u], mark[v], marker="*", ms=13, mfc="white", mec="k", mew=1.0,
                         zorder=10, label="first yield below the skin")
             axes[row, 0].legend(loc="upper left", fontsize=7, framealpha=0.7)

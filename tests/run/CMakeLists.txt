@@ -1,8 +1,9 @@
 # `roche run` and `roche sweep` end to end on coarse meshes (tests/run/check_run.py);
+# two_mesh_error_estimate: the error bars of Accuracy/Error estimate = two-mesh;
 # resume_integrity: --resume refuses a changed case (unless --force), a damaged checkpoint and
 # files of two runs, each with one line.
 foreach(_check cohesionless_ellipsoid cohesion_ordering determinism_and_resume
-               resume_integrity sweep_with_impossible_case)
+               resume_integrity sweep_with_impossible_case two_mesh_error_estimate)
   add_test(NAME run.${_check}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run.py
                    $<TARGET_FILE:roche> ${_check} ${PROJECT_BINARY_DIR}/tests/run-output/${_check}

@@ -39,8 +39,9 @@ def expect(condition, message):
 
 def cohesionless_ellipsoid(roche, work):
     # Cohesionless ellipsoid with associated flow: all points fail together, so the Holsapple
-    # volume-averaged distance is exact (paper Sect. 2.2); the FEM collapse bracket must lie
-    # within 3 % of it on this coarse mesh.
+    # volume-averaged distance is exact (paper Sect. 2.2). On the default settings collapse is
+    # the loss of equilibrium, located to 1e-3 R_M: the bracket's midpoint must lie within
+    # 0.1 % of Holsapple even on this coarse mesh (measured +0.023 %).
     out = os.path.join(work, "c0")
     run(roche, ["run", "--output", out] + COARSE + [ELLIPSOID])
     s = summary(out)
@@ -48,7 +49,11 @@ def cohesionless_ellipsoid(roche, work):
     outer, inner = s["d_collapse_RM"]
     print(f"collapse bracket [{outer}, {inner}] R_M, Holsapple {d_disrupt} R_M")
     expect(outer - inner <= s["collapse_tolerance_RM"] + 1e-9, "bracket within the tolerance")
-    expect(abs(outer - d_disrupt) / d_disrupt < 0.03, "collapse within 3 % of Holsapple")
+    mid = s["d_collapse_mid_RM"]
+    expect(abs(mid - 0.5 * (outer + inner)) < 1e-12, "d_collapse_mid_RM is the bracket midpoint")
+    expect(abs(mid - d_disrupt) / d_disrupt < 1e-3,
+           f"collapse midpoint {mid} within 0.1 % of Holsapple {d_disrupt}")
+    expect(s["d_bound_average_RM"] == d_disrupt, "the average bound is Holsapple's distance")
     expect(s["d_onset_RM"] >= outer, "onset precedes collapse")
 
 
@@ -71,6 +76,36 @@ def cohesion_ordering(roche, work):
     expect(strong["d_collapse_RM"][0] < weak["d_collapse_RM"][0],
            "collapse moves inward with cohesion")
     expect(strong["d_disrupt_RM"] < weak["d_disrupt_RM"], "Holsapple moves inward too")
+
+
+def two_mesh_error_estimate(roche, work):
+    # Accuracy/Error estimate = two-mesh: the coarse companion run (sqrt(2) coarser) is in
+    # error-estimate/, and each error is half the bracket + |d_fine - d_coarse| / (r^p - 1)
+    # with p = 2 for collapse and 1 for yield (app/summaries/error_estimate.h).
+    out = os.path.join(work, "two-mesh")
+    run(roche, ["run", "--output", out, "--set", "Mesh/Element size (km)=4",
+                "--set", "Output/Plots=false", "--set", "Solver/Element degree=1",
+                "--set", "Accuracy/Error estimate=two-mesh", ELLIPSOID])
+    fine = summary(out)
+    coarse = summary(os.path.join(out, "error-estimate"))
+    r = 2 ** 0.5
+    expect(abs(coarse["mesh"]["element_size_km"] - r * fine["mesh"]["element_size_km"]) < 1e-6,
+           "the coarse run's mesh is sqrt(2) coarser")
+    expect(fine["error_estimate"]["method"] == "two-mesh", "method two-mesh")
+
+    def mid(b):
+        return 0.5 * (b[0] + b[1])
+
+    collapse = abs(mid(fine["d_collapse_RM"]) - mid(coarse["d_collapse_RM"])) / (r ** 2 - 1)
+    half = 0.5 * abs(fine["d_collapse_RM"][0] - fine["d_collapse_RM"][1])
+    expect(abs(fine["d_collapse_error_RM"] - (half + collapse)) < 1e-9,
+           f"d_collapse_error_RM {fine['d_collapse_error_RM']} = {half} + {collapse}")
+    yield_half = 0.5 * abs(fine["d_yield_bracket_RM"][0] - fine["d_yield_bracket_RM"][1])
+    yield_diff = abs(fine["d_yield_RM"] - coarse["d_yield_RM"]) / (r - 1)
+    expect(abs(fine["d_yield_error_RM"] - (yield_half + yield_diff)) < 1e-9,
+           f"d_yield_error_RM {fine['d_yield_error_RM']} = {yield_half} + {yield_diff}")
+    expect(fine["d_collapse_error_RM"] < 0.01 * mid(fine["d_collapse_RM"]),
+           "the collapse error estimate is below 1 % (P1, 4 km)")
 
 
 def same_steps(path_a, path_b):
@@ -241,7 +276,8 @@ def main():
     os.makedirs(work)
     {"cohesionless_ellipsoid": cohesionless_ellipsoid, "cohesion_ordering": cohesion_ordering,
      "determinism_and_resume": determinism_and_resume, "resume_integrity": resume_integrity,
-     "sweep_with_impossible_case": sweep_with_impossible_case}[check](roche, work)
+     "sweep_with_impossible_case": sweep_with_impossible_case,
+     "two_mesh_error_estimate": two_mesh_error_estimate}[check](roche, work)
 
 
 if __name__ == "__main__":
