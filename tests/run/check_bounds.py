@@ -8,8 +8,10 @@ import csv
 import json
 import os
 import shutil
-import subprocess
 import sys
+
+sys.dont_write_bytecode = True  # keep tests/run free of __pycache__
+from check_run import expect, run  # noqa: E402  (the same helpers as the run checks)
 
 ELLIPSOID = "cases/phobos-ellipsoid/phobos-ellipsoid.prm"
 # The body of the bracket: homogeneous ellipsoid, quadrupole tide (body force linear in
@@ -22,25 +24,9 @@ BRACKET = ["--set", "Mesh/Element size (km)=4", "--set", "Solver/Element degree=
            "--set", "Solver/Output format=none"]
 
 
-def run(roche, args):
-    print("$ roche " + " ".join(args), flush=True)
-    result = subprocess.run([roche] + args, capture_output=True, text=True)
-    print(result.stdout[-3000:])
-    print(result.stderr[-2000:], file=sys.stderr)
-    if result.returncode != 0:
-        sys.exit(f"FAIL: roche exited {result.returncode}")
-    return result
-
-
 def load(path):
     with open(path) as f:
         return json.load(f)
-
-
-def expect(condition, message):
-    print(("ok:   " if condition else "FAIL: ") + message)
-    if not condition:
-        sys.exit(1)
 
 
 def collapse_within_bounds(roche, work):
