@@ -110,8 +110,7 @@ private:
   Crossing refine_crossing(StepperState &state, const OnsetCriterion &criterion, double inner,
                            const SolveResult &past, double outer, double excess_outer,
                            const StepCallback &on_step);
-  void record_yield(StepperState &state, double inner, double outer,
-                    const SolveResult &past) const;
+  void record_yield(StepperState &state, double inner, double outer, const SolveResult &past) const;
   /// Commit a converged step, adapt the step and stop if collapse is bracketed.
   void accept_step(StepperState &state, StepRecord &record, double target,
                    const StepCallback &on_step);

@@ -21,10 +21,10 @@ struct PointState {
 };
 
 struct QuadraturePointData {
-  dealii::Point<3> x;                ///< mapped position [m]
-  double JxW = 0;                    ///< [m^3]
-  double density = 0;                ///< [kg m^-3], BodyLoads' density (field) here, mass-corrected
-  double depth = 0; ///< distance below the body's surface (the mesh boundary) [m], for the skin
+  dealii::Point<3> x; ///< mapped position [m]
+  double JxW = 0;     ///< [m^3]
+  double density = 0; ///< [kg m^-3], BodyLoads' density (field) here, mass-corrected
+  double depth = 0;   ///< distance below the body's surface (the mesh boundary) [m], for the skin
   dealii::Tensor<1, 3> self_gravity; ///< cached once per mesh [m s^-2]
   dealii::Tensor<1, 3> body_force;   ///< equilibrated total b of the current load [m s^-2]
   PointState committed;
