@@ -83,11 +83,10 @@ void FreeBodyProblem::Impl::compute_depth_statistics(SolveResult &result) const 
   // 1 + its plastic-strain growth once at yield (utilisation 1 there): the point that yields
   // first, and then the one yielding most.
   const double skin = parameters.onset_skin_depth;
-  double local_sum = 0, local_volume = 0, local_depth = 0;
+  double local_sum = 0, local_depth = 0;
   double best = -1;
   const QuadraturePointData *best_point = nullptr;
   for (const auto &pt : points) {
-    local_volume += pt.JxW;
     const bool at_yield = pt.trial.region != materials::ReturnRegion::elastic;
     if (at_yield)
       local_depth = std::max(local_depth, pt.depth);
@@ -103,11 +102,9 @@ void FreeBodyProblem::Impl::compute_depth_statistics(SolveResult &result) const 
       best_point = &pt;
     }
   }
-  const double sums[2] = {local_sum, local_volume};
-  double total[2];
-  dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums, 2), comm,
-                              dealii::ArrayView<double>(total, 2));
-  result.plastic_volume_fraction_below_skin = total[1] > 0 ? total[0] / total[1] : 0;
+  // info.volume is the same sum of JxW over the body, measured once per mesh.
+  result.plastic_volume_fraction_below_skin =
+      info.volume > 0 ? dealii::Utilities::MPI::sum(local_sum, comm) / info.volume : 0;
   result.plastic_zone_depth = dealii::Utilities::MPI::max(local_depth, comm);
   // The best point of all ranks: its rank owner broadcasts position, depth and utilisation.
   const auto best_of_all = dealii::Utilities::MPI::min_max_avg(best, comm);

@@ -152,12 +152,16 @@ double OrbitStepper::inward_target(const StepperState &state) const {
   return target;
 }
 
-bool OrbitStepper::compliance_accepts(StepperState &state, StepRecord &record,
+double OrbitStepper::compliance_ratio(StepperState &state, const SolveResult &result,
                                       double target) const {
   const double load_change = load_parameter(target) - state.last_load_parameter;
-  record.compliance_ratio = ComplianceMonitor::ratio(
-      ComplianceMonitor::incremental_compliance(record.result, load_change),
-      state.reference_compliance);
+  return ComplianceMonitor::ratio(ComplianceMonitor::incremental_compliance(result, load_change),
+                                  state.reference_compliance);
+}
+
+bool OrbitStepper::compliance_accepts(StepperState &state, StepRecord &record,
+                                      double target) const {
+  record.compliance_ratio = compliance_ratio(state, record.result, target);
   if (!compliance.diverged(record.compliance_ratio))
     return true;
   record.result.failure_reason = describe_compliance_divergence(record.compliance_ratio);
@@ -236,10 +240,7 @@ bool OrbitStepper::settle_onset(StepperState &state, StepRecord &record, double 
   // same solve from the same state, so its compliance is that of the first attempt.
   record = attempt(state, "step", target, 1.0);
   if (record.result.converged) {
-    const double load_change = load_parameter(target) - state.last_load_parameter;
-    record.compliance_ratio = ComplianceMonitor::ratio(
-        ComplianceMonitor::incremental_compliance(record.result, load_change),
-        state.reference_compliance);
+    record.compliance_ratio = compliance_ratio(state, record.result, target);
     return true;
   }
   problem.rollback();

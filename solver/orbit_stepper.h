@@ -90,6 +90,9 @@ private:
   /// One attempted inward step: accepted, rejected (bracketing collapse) or onset refined.
   void step_inward(StepperState &state, const StepCallback &on_step);
   double inward_target(const StepperState &state) const;
+  /// The incremental compliance ratio of a converged solve at `target` from the committed state
+  /// (the first call sets the reference).
+  double compliance_ratio(StepperState &state, const SolveResult &result, double target) const;
   /// Compliance of a converged step: false (with the failure reason set) if it diverged.
   bool compliance_accepts(StepperState &state, StepRecord &record, double target) const;
   /// A failed step: shorten the step, or stop with the collapse bracketed at the minimum step.
