@@ -95,6 +95,10 @@ def main():
              ("d_disrupt_RM", "d$_\\mathrm{disrupt}$ Holsapple", "C4", "-."),
              ("d_rrl_RM", "rigid Roche limit", "C5", ":"),
              ("d_frl_RM", "fluid Roche limit", "C6", ":")]
+    if summary.get("d_onset_RM") is not None and summary.get("d_onset_RM") == summary.get("d_yield_RM"):
+        # The headline onset is the first yield below the skin: one line, one error span.
+        marks = [m for m in marks if m[0] != "d_onset_RM"]
+        marks[0] = ("d_yield_RM", "onset = first yield below the skin", "C9", "-")
     for ax in axes:
         for key, label, color, style in marks:
             value = summary.get(key)
