@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <fcntl.h>
 #include <fstream>
+#include <pthread.h>
 #include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
@@ -168,7 +169,9 @@ TetMesh generate_tet_mesh_isolated(const BodyShape &shape, const MeshParameters 
   return mesh;
 }
 
-int mesh_worker_main() {
+namespace {
+/// The worker's job: read request.bin, mesh, write result.bin (or error.txt); the exit code.
+int mesh_request_in_current_folder() {
   try {
     BodyShape shape;
     MeshParameters parameters;
@@ -183,6 +186,32 @@ int mesh_worker_main() {
     std::ofstream("error.txt") << error.what();
     return 3;
   }
+}
+} // namespace
+
+int mesh_worker_main() {
+  // On a thread of its own: glibc gives a thread's first allocation a fresh arena, so gmsh's
+  // heap starts empty whatever the start-up of the process left on the main heap. That start-up
+  // is not the same every time: libfltk (loaded with gmsh) reads and rewrites
+  // /etc/fltk/fltk.org/fltk.prefs in its static initialisers when it may write there (as root),
+  // and a process that starts while another rewrites the file reads part of it, keeps fewer
+  // allocations, and gmsh's address-ordered sets then met another heap
+  // (docs/mesh.md#reproducibility). The stack is as large as a main thread's usually is.
+  int code = 3;
+  pthread_attr_t attributes;
+  pthread_attr_init(&attributes);
+  pthread_attr_setstacksize(&attributes, std::size_t(64) << 20);
+  pthread_t thread;
+  auto body = [](void *result) -> void * {
+    *static_cast<int *>(result) = mesh_request_in_current_folder();
+    return nullptr;
+  };
+  const int created = pthread_create(&thread, &attributes, body, &code);
+  pthread_attr_destroy(&attributes);
+  if (created != 0)
+    return mesh_request_in_current_folder();
+  pthread_join(thread, nullptr);
+  return code;
 }
 
 } // namespace roche::mesh
