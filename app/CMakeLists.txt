@@ -15,6 +15,7 @@ add_library(roche_app STATIC
   command.cc
   critical_cohesion_search.cc
   cycle_outputs.cc
+  earlier_results.cc
   finite_element_model.cc
   json.cc
   lift_off_search.cc

@@ -41,7 +41,9 @@ std::optional<Json> run_coarse_mesh(const CommandContext &context,
              "Orbit/Collapse tolerance (primary radii)=" + number(settings.orbit.minimum_step),
              "Orbit/Compliance divergence factor=" + number(settings.orbit.compliance_divergence)})
       child.arguments.insert(child.arguments.end(), {"--set", o});
-    child.arguments.insert(child.arguments.begin(), {"run", "--output", folder.string()});
+    // --overwrite: the coarse run of a resumed run is made again, not moved aside beside itself.
+    child.arguments.insert(child.arguments.begin(),
+                           {"run", "--overwrite", "--output", folder.string()});
     child.arguments.push_back(std::filesystem::absolute(context.parameter_file).string());
     child.log = folder / "log.txt";
     std::vector<ChildRun> children{child};

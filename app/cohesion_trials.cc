@@ -63,8 +63,9 @@ void CohesionTrialRunner::prepare_shared_mesh() {
   // from process to process, docs/mesh.md).
   std::filesystem::create_directories(trials_folder());
   ChildRun mesh;
-  mesh.arguments = {"mesh", "--output", (trials_folder() / "mesh").string(), "--set",
-                    "Output/Plots=false"};
+  // --overwrite: each search meshes again into the same folder (and its mesh cache).
+  mesh.arguments = {"mesh",  "--overwrite",       "--output", (trials_folder() / "mesh").string(),
+                    "--set", "Output/Plots=false"};
   for (const auto &o : context_.overrides)
     mesh.arguments.insert(mesh.arguments.end(), {"--set", o});
   mesh.arguments.push_back(std::filesystem::absolute(context_.parameter_file).string());

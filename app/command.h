@@ -47,6 +47,10 @@ public:
   /// Declare every parameter the command reads (the whole case file for case commands).
   virtual void declare_parameters(dealii::ParameterHandler &prm) const = 0;
   virtual std::vector<OptionSpec> options() const { return {}; }
+  /// Top-level entries of the output folder that a rerun reuses by content (e.g. the trial runs
+  /// of critical-cohesion): left in place when earlier results are moved aside
+  /// (app/earlier_results.h).
+  virtual std::vector<std::string> reused_entries() const { return {}; }
   /// Run; return the exit code (0 on success). Throw roche::InputError for bad input and
   /// roche::ComputationError for failed computations: main() reports them on one line.
   virtual int run(const CommandContext &context) const = 0;

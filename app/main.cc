@@ -4,6 +4,7 @@
 // file, the output folder), 3 failed computation (or an internal error), 130/143 interrupted by
 // SIGINT/SIGTERM. Nothing else is reachable: every exception ends here as one line.
 #include "app/command.h"
+#include "app/earlier_results.h"
 #include "app/output_lock.h"
 #include "app/parameter_file.h"
 #include "base/errors.h"
@@ -51,7 +52,9 @@ void print_usage(std::ostream &out) {
          "  --output DIR          output folder (default results/<case name>)\n"
          "  --set \"S/P=value\"     override parameter P of section S (repeatable)\n"
          "  --force               run despite a value outside its plausible range (e.g.\n"
-         "                        Body/Density outside 10-20000 kg m-3)\n\n"
+         "                        Body/Density outside 10-20000 kg m-3)\n"
+         "  --overwrite           replace the results an earlier run of the command left in\n"
+         "                        the output folder (default: move them to previous-N/)\n\n"
       << exit_code_text;
 }
 
@@ -73,6 +76,8 @@ void print_command_help(const Command &command, std::ostream &out) {
     own_force = own_force || option.name == "force";
   if (!own_force)
     out << "  --force               run despite a value outside its plausible range\n";
+  out << "  --overwrite           replace this command's earlier results in the output folder\n"
+         "                        (default: move them to <output>/previous-N/)\n";
   for (const auto &option : command.options()) {
     // One-letter options are spelled with one dash (-j N), the others with two.
     std::string left = (option.name.size() == 1 ? "-" : "--") + option.name +
@@ -153,6 +158,45 @@ lock_output_folder(const std::filesystem::path &folder) {
   return lock;
 }
 
+/// Rank 0 moves the results an earlier run of `command` left in the output folder aside (or
+/// stages them for --overwrite; app/earlier_results.h); every process learns the verdict.
+std::unique_ptr<roche::app::EarlierResults>
+set_earlier_results_aside(const Command &command, const roche::app::CommandContext &context) {
+  using roche::app::EarlierResults;
+  const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const auto &folder = context.output_directory;
+  std::unique_ptr<EarlierResults> earlier;
+  std::string refusal;
+  if (root) {
+    const auto policy = context.has_option("resume")      ? EarlierResults::Policy::keep
+                        : context.has_option("overwrite") ? EarlierResults::Policy::overwrite
+                                                          : EarlierResults::Policy::move_aside;
+    try {
+      earlier = std::make_unique<EarlierResults>(
+          folder, command.name(), policy, command.reused_entries(),
+          std::vector<std::filesystem::path>{context.parameter_file});
+    } catch (const std::filesystem::filesystem_error &error) {
+      std::string reason = error.code().message();
+      if (!reason.empty())
+        reason[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(reason[0])));
+      refusal = "cannot set the earlier results in the output folder '" + folder.string() +
+                "' aside: " + reason;
+    }
+  }
+  refusal = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, refusal, 0);
+  if (!refusal.empty())
+    throw roche::InputError(refusal);
+  if (earlier && earlier->moved_to())
+    std::cout << "note: the results of the earlier roche " << command.name() << " in '"
+              << folder.string() << "' are now in '" << earlier->moved_to()->string()
+              << "' (--overwrite replaces them instead"
+              << (command.name() == "run" || command.name() == "dem"
+                      ? ", --resume continues that run"
+                      : "")
+              << ")" << std::endl;
+  return earlier;
+}
+
 int print_parameters(const Command &command, const std::string &format) {
   dealii::ParameterHandler prm;
   command.declare_parameters(prm);
@@ -196,6 +240,8 @@ int run_command(const Command &command, const std::vector<std::string> &args) {
       output = value("output");
     } else if (arg == "--force") {
       context.options["force"] = "";
+    } else if (arg == "--overwrite") {
+      context.options["overwrite"] = "";
     } else if (arg == "--set") {
       context.overrides.push_back(value("set"));
     } else if (arg.rfind("--set=", 0) == 0) {
@@ -215,6 +261,9 @@ int run_command(const Command &command, const std::vector<std::string> &args) {
       positional.push_back(arg);
     }
   }
+  if (context.has_option("overwrite") && context.has_option("resume"))
+    throw std::invalid_argument("--overwrite and --resume exclude each other (--resume continues "
+                                "the results in the output folder, --overwrite replaces them)");
   if (positional.size() != 1)
     throw std::invalid_argument("roche " + command.name() + " needs exactly one parameter file " +
                                 "(see roche help " + command.name() + ")");
@@ -238,6 +287,17 @@ int run_command(const Command &command, const std::vector<std::string> &args) {
   const bool created = make_output_folder(folder);
   try {
     const auto lock = lock_output_folder(folder);
+    const auto earlier = set_earlier_results_aside(command, context);
+    struct Finish {
+      roche::app::EarlierResults *earlier;
+      ~Finish() {
+        if (earlier)
+          try {
+            earlier->finish();
+          } catch (...) {
+          }
+      }
+    } finish{earlier.get()};
     try {
       return command.run(context);
     } catch (const roche::InputError &error) {

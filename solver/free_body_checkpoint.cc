@@ -133,6 +133,12 @@ void FreeBodyProblem::save_checkpoint(const std::filesystem::path &file,
   w.put_array("region", region);
   w.write(rank_file(file, rank, size));
   MPI_Barrier(m.comm);
+  // A process resumed from this file starts with a new linear solver; this one does the same
+  // from here on (no AMG hierarchy or interpolation kept across the checkpoint), so that the
+  // solves after it, and hence steps.csv and summary.json, are the same bit for bit whether or
+  // not the run was stopped here (docs/run.md#checkpoints). The preconditioner is only a cache
+  // of the solver: the state saved above is not touched.
+  m.linear_solver->reset();
 }
 
 void FreeBodyProblem::load_checkpoint(const std::filesystem::path &file,

@@ -166,6 +166,8 @@ public:
   /// Committed displacement and plastic history, one file per process (`file` on one process,
   /// `file`.<rank> with more), in the format of base/binary_archive.h; loading needs the same
   /// mesh, degree, process count and run id (checked: InputError otherwise). Collective.
+  /// Saving also resets the linear solver (LinearSolver::reset), as loading in a new process
+  /// does: a run stopped and resumed at a checkpoint repeats the uninterrupted one bit for bit.
   void save_checkpoint(const std::filesystem::path &file,
                        const CheckpointStamp &stamp) const override;
   void load_checkpoint(const std::filesystem::path &file, const CheckpointStamp &expected) override;

@@ -80,8 +80,16 @@ LinearSolver::LinearSolver(MPI_Comm comm, const SolverParameters &parameters,
 }
 
 LinearSolver::~LinearSolver() {
+  reset();
+}
+
+void LinearSolver::reset() {
   for (auto &[kind, ksp] : ksp_)
     KSPDestroy(&ksp);
+  ksp_.clear();
+  needs_setup_.clear();
+  iterations_after_setup_.clear();
+  last_iterations_.clear();
   if (direct_ksp_)
     KSPDestroy(&direct_ksp_);
   if (augmented_)
@@ -90,6 +98,10 @@ LinearSolver::~LinearSolver() {
     VecDestroy(&augmented_b_);
   if (augmented_x_)
     VecDestroy(&augmented_x_);
+  direct_ksp_ = nullptr;
+  augmented_ = nullptr;
+  augmented_b_ = augmented_x_ = nullptr;
+  direct_needs_factorisation_ = true;
 }
 
 void LinearSolver::set_kind(LinearSolverKind kind) {

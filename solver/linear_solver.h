@@ -50,6 +50,12 @@ public:
   LinearSolveReport solve(Mat A, bool operator_changed, Vec b, Vec x, double rtol, double atol,
                           bool allow_lagged_preconditioner = false);
 
+  /// Forget every preconditioner, AMG hierarchy (its reused interpolation, the lag counts) and
+  /// factorisation: the next solve is the first of a new LinearSolver. A run does this at each
+  /// checkpoint, so that the solves after it are those of a process resumed from it, bit for
+  /// bit (docs/run.md#checkpoints).
+  void reset();
+
 private:
   LinearSolveReport solve_iterative(LinearSolverKind kind, Mat A, bool operator_changed, Vec b,
                                     Vec x, double rtol, double atol);

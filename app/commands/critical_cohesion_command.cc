@@ -119,6 +119,8 @@ public:
              "relative bisection tolerance on cohesion [%] (default 2); the looser one stops"},
             {"j", "N", "trial runs at the same time (default 1)"}};
   }
+  /// Finished trial runs are reused by the key of their inputs (docs/run.md).
+  std::vector<std::string> reused_entries() const override { return {"trials"}; }
   void declare_parameters(dealii::ParameterHandler &prm) const override {
     declare_case_parameters(prm);
   }
