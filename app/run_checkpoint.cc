@@ -27,12 +27,33 @@ std::string broadcast(const std::string &text, MPI_Comm comm) {
   return out;
 }
 
+/// The file of this process for the set's FE file `file` (as solver/free_body_checkpoint.cc
+/// names them).
+std::filesystem::path rank_file(const std::filesystem::path &file, MPI_Comm comm) {
+  const unsigned size = dealii::Utilities::MPI::n_mpi_processes(comm);
+  return size == 1 ? file
+                   : std::filesystem::path(
+                         file.string() + "." +
+                         std::to_string(dealii::Utilities::MPI::this_mpi_process(comm)));
+}
+
+/// The attempt index the FE file `file` (of this process) was written at, if it can be read.
+std::optional<std::uint64_t> written_at(const std::filesystem::path &file) {
+  try {
+    return ArchiveReader::read(file, "fe-load-path", 1).get<std::uint64_t>("sequence");
+  } catch (const std::exception &) {
+    return std::nullopt;
+  }
+}
+
 } // namespace
 
 RunCheckpoint::RunCheckpoint(const std::filesystem::path &directory, std::string input_key,
                              MPI_Comm comm)
     : stepper_file_(directory / "checkpoint-stepper.bin")
     , load_path_file_(directory / "checkpoint-load-path.bin")
+    , previous_load_path_file_(directory / "checkpoint-load-path.previous.bin")
+    , chosen_load_path_file_(load_path_file_)
     , input_key_(std::move(input_key))
     , comm_(comm) {}
 
@@ -47,7 +68,13 @@ solver::StepperState RunCheckpoint::open(bool force) {
   if (sequence_ != checkpoint.state.next_index)
     throw InputError(stepper_file_.string() + " is malformed: its attempt index differs from "
                                               "the one it was written at");
-  solver::check_free_body_checkpoint(load_path_file_, {run_id_, input_key_, sequence_}, comm_);
+  // A kill between the FE file and the stepper file leaves the previous FE file of this moment.
+  chosen_load_path_file_ = load_path_file_;
+  if (written_at(rank_file(load_path_file_, comm_)) != sequence_ &&
+      written_at(rank_file(previous_load_path_file_, comm_)) == sequence_)
+    chosen_load_path_file_ = previous_load_path_file_;
+  solver::check_free_body_checkpoint(chosen_load_path_file_, {run_id_, input_key_, sequence_},
+                                     comm_);
   last_saved_ = checkpoint.state;
   return checkpoint.state;
 }
@@ -57,7 +84,7 @@ void RunCheckpoint::start() {
 }
 
 void RunCheckpoint::restore(solver::EquilibriumProblem &problem) const {
-  problem.load_checkpoint(load_path_file_, {run_id_, input_key_, sequence_});
+  problem.load_checkpoint(chosen_load_path_file_, {run_id_, input_key_, sequence_});
 }
 
 void RunCheckpoint::trim_steps_log(const std::filesystem::path &steps_csv,
@@ -94,6 +121,9 @@ void RunCheckpoint::trim_steps_log(const std::filesystem::path &steps_csv,
 void RunCheckpoint::save(const solver::EquilibriumProblem &problem,
                          const solver::StepperState &state) const {
   const solver::CheckpointStamp stamp{run_id_, input_key_, state.next_index};
+  std::error_code none; // no earlier FE file: nothing to keep
+  std::filesystem::rename(rank_file(load_path_file_, comm_),
+                          rank_file(previous_load_path_file_, comm_), none);
   problem.save_checkpoint(load_path_file_, stamp); // collective, ends with a barrier
   if (dealii::Utilities::MPI::this_mpi_process(comm_) == 0)
     solver::write_stepper_checkpoint(stepper_file_, state, stamp);

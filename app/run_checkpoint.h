@@ -31,7 +31,10 @@ public:
   /// After open(): drops the rows of steps.csv that the killed run wrote after its last
   /// checkpoint (they are computed again). Rank 0 only.
   void trim_steps_log(const std::filesystem::path &steps_csv, unsigned next_index) const;
-  /// Writes the set (FE files first, then the stepper file). Collective.
+  /// Writes the set: each process renames its FE file to
+  /// checkpoint-load-path.previous.bin[.<rank>], writes the new one, then rank 0 the stepper file.
+  /// A kill anywhere in between leaves, for every process, one FE file of the stepper file's moment
+  /// (the new or the previous one), which open() picks. Collective.
   void save(const solver::EquilibriumProblem &problem, const solver::StepperState &state) const;
 
   const std::filesystem::path &stepper_file() const { return stepper_file_; }
@@ -41,7 +44,9 @@ public:
   const std::optional<solver::StepperState> &last_saved() const { return last_saved_; }
 
 private:
-  std::filesystem::path stepper_file_, load_path_file_;
+  std::filesystem::path stepper_file_, load_path_file_, previous_load_path_file_;
+  /// The FE file of this process that open() found at the stepper file's moment.
+  std::filesystem::path chosen_load_path_file_;
   std::string input_key_;
   MPI_Comm comm_;
   std::string run_id_;

@@ -18,6 +18,7 @@ usage: check_run_folder.py ROCHE CHECK WORKDIR
 import csv
 import json
 import os
+import random
 import re
 import shlex
 import shutil
@@ -29,14 +30,15 @@ import time
 ELLIPSOID = "cases/phobos-ellipsoid/phobos-ellipsoid.prm"
 ARGS = ["--set", "Mesh/Element size (km)=4", "--set", "Output/Plots=false",
         "--set", "Orbit/End distance (primary radii)=2.1", ELLIPSOID]
-# Columns that must agree between a resumed and an uninterrupted run exactly, and the numbers
-# that must agree to 1e-5 relative (or 2 units of their last printed digit). A resumed run
-# rebuilds the linear solver's AMG hierarchy that an uninterrupted one carries over
-# (solver/linear_solver.cc reuses its interpolation), so the Newton iterates differ by
-# round-off: the residual at convergence in its third digit, and a Newton count by one where
-# the residual ends next to the tolerance.
-EXACT = ("index", "phase", "converged", "accepted", "d_RM", "d_m", "load_factor")
-CLOSE = ("plastic_volume_fraction", "max_utilisation", "mean_utilisation", "max_displacement_m")
+# Timing columns of steps.csv and keys of summary.json: the only ones two runs of one input may
+# differ in. Every other column and key must be the same text: the linear solver starts afresh
+# at every checkpoint (LinearSolver::reset), as a resumed process does, so a run stopped and
+# resumed repeats the uninterrupted one bit for bit (docs/run.md#checkpoints).
+TIMING_COLUMNS = ("assembly_s", "linear_solve_s", "wall_s")
+TIMING_KEYS = ("wall_s",)
+# mpirun -np 2 against -np 1: the parallel sums differ in their order, so the numbers agree to
+# round-off only: 1e-6 relative, or 2 units of the last printed digit (docs/run.md#checkpoints).
+MPI_RELATIVE = 1e-6
 
 
 def expect(condition, message):
@@ -99,29 +101,73 @@ def start_and_wait(roche, folder, condition, what):
     return process
 
 
-def same_as_reference(ref, folder):
+def without_timing(summary):
+    return {k: v for k, v in summary.items() if k not in TIMING_KEYS}
+
+
+def close_text(x, y, relative):
+    """Two printed values equal, or numbers within `relative` (or 2 units of the last digit)."""
+    if x == y:
+        return True
+    try:
+        u, v = float(x), float(y)
+    except ValueError:
+        return False
+    digits = x.split("e")[0]
+    unit = 10.0 ** -(len(digits) - digits.index(".") - 1) if "." in digits else 1.0
+    if "e" in x:
+        unit *= 10.0 ** int(x.split("e")[1])
+    return abs(u - v) <= max(relative * max(abs(u), abs(v)), 2 * unit)
+
+
+def close_json(a, b, relative, where=""):
+    if isinstance(a, dict) and isinstance(b, dict):
+        expect(set(a) == set(b), f"summary{where}: the same keys")
+        for k in a:
+            close_json(a[k], b[k], relative, f"{where}/{k}")
+    elif isinstance(a, list) and isinstance(b, list):
+        expect(len(a) == len(b), f"summary{where}: the same length")
+        for i, (x, y) in enumerate(zip(a, b)):
+            close_json(x, y, relative, f"{where}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float):
+        if abs(a - b) > relative * max(abs(a), abs(b)):
+            expect(False, f"summary{where}: {a} vs {b}")
+    elif a != b:
+        expect(False, f"summary{where}: {a!r} vs {b!r}")
+
+
+def same_as_reference(ref, folder, relative=0.0, ignore=()):
+    """steps.csv and summary.json of `folder` as those of `ref`: every column and key but the
+    timing ones the same text (relative = 0), or numbers within `relative`."""
     a, b = rows(ref), rows(folder)
-    expect(len(a) == len(b), f"{len(b)} rows of steps.csv, the uninterrupted run has {len(a)}")
+    expect(len(a) == len(b), f"{len(b)} rows of steps.csv, the reference run has {len(a)}")
     indices = [int(r["index"]) for r in b]
     n_attempts = read_json(folder, "summary.json")["n_attempts"]
     expect(indices == list(range(n_attempts)),
            f"attempt indices 0..{n_attempts - 1}, each once (got {indices})")
     for i, (x, y) in enumerate(zip(a, b)):
-        for k in EXACT:
-            if x[k] != y[k]:
+        if set(x) != set(y):
+            expect(False, f"row {i}: other columns")
+        for k in x:
+            if k in TIMING_COLUMNS:
+                continue
+            if x[k] != y[k] and not (relative > 0 and close_text(x[k], y[k], relative)):
                 expect(False, f"row {i} {k}: {x[k]} vs {y[k]}")
-        if abs(int(x["newton_iterations"]) - int(y["newton_iterations"])) > 1:
-            expect(False, f"row {i} Newton iterations: {x['newton_iterations']} vs "
-                          f"{y['newton_iterations']}")
-        for k in CLOSE:
-            u, v = float(x[k]), float(y[k])
-            if abs(u - v) > max(1e-5 * max(abs(u), abs(v)), 2e-6):
-                expect(False, f"row {i} {k}: {u} vs {v}")
-    print(f"ok:   steps.csv: {len(b)} rows as the uninterrupted run's")
-    sa, sb = read_json(ref, "summary.json"), read_json(folder, "summary.json")
-    for k in ("d_onset_RM", "d_onset_bracket_RM", "d_yield_RM", "d_collapse_RM", "n_attempts",
-              "plastic_volume_fraction_after_ramp", "status"):
-        expect(sa.get(k) == sb.get(k), f"summary {k}: {sb.get(k)} as uninterrupted")
+    print(f"ok:   steps.csv: {len(b)} rows, every column but {', '.join(TIMING_COLUMNS)} "
+          + ("the same" if relative == 0 else f"within {relative:g} relative"))
+    sa = without_timing(read_json(ref, "summary.json"))
+    sb = without_timing(read_json(folder, "summary.json"))
+    for k in ignore:
+        sa.pop(k, None), sb.pop(k, None)
+    if relative == 0:
+        for k in sa:
+            if sa.get(k) != sb.get(k):
+                expect(False, f"summary {k}: {sb.get(k)} vs {sa.get(k)}")
+        expect(set(sa) == set(sb), "summary.json: the same keys")
+    else:
+        close_json(sa, sb, relative)
+    print("ok:   summary.json: every key but " + ", ".join(TIMING_KEYS + tuple(ignore)) +
+          (" the same" if relative == 0 else f" within {relative:g} relative"))
 
 
 def interrupted(roche, work, sig, code):
@@ -221,12 +267,161 @@ def run_json_failed(roche, work):
            "run.json has the input key hash and the start time")
 
 
+def kill_random(roche, work):
+    """kill -9 after a pseudo-random number of rows (seed ROCHE_KILL_SEED, default 18), then
+    --resume: steps.csv and summary.json as the uninterrupted run's, bit for bit."""
+    ref = reference(roche, work)
+    seed = int(os.environ.get("ROCHE_KILL_SEED", "18"))
+    n = random.Random(seed).randint(2, len(rows(ref)) - 3)
+    print(f"seed {seed}: kill -9 once {n} of {len(rows(ref))} rows are in steps.csv")
+    folder = seeded(work, "killed", ref)
+    process = start_and_wait(roche, folder, lambda: attempts_logged(folder) >= n,
+                             f"{n} rows are written")
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    run(roche, ["run", "--resume", "--output", folder] + ARGS)
+    same_as_reference(ref, folder)
+
+
+def start(roche, folder, env=None, prefix=()):
+    return subprocess.Popen(list(prefix) + [roche, "run", "--output", folder] + ARGS,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env=env)
+
+
+def finish(process, what):
+    out, err = process.communicate(timeout=900)
+    print(out[-800:])
+    print(err[-800:], file=sys.stderr)
+    expect(process.returncode == 0, f"{what}: exit {process.returncode}")
+
+
+def concurrent(roche, work):
+    """Two identical runs at the same time, each meshing for itself: the same mesh, steps.csv
+    and summary.json (timing aside)."""
+    a, b = os.path.join(work, "a"), os.path.join(work, "b-longer-name")
+    first, second = start(roche, a), start(roche, b)
+    finish(first, "first run")
+    finish(second, "second run")
+    same_as_reference(a, b)
+
+
+def threads(roche, work):
+    """OMP_NUM_THREADS and DEAL_II_NUM_THREADS 1 against 2 (each run meshes for itself): the
+    same steps.csv and summary.json (timing aside)."""
+    folders, processes = [], []
+    for n in ("1", "2"):
+        env = dict(os.environ, OMP_NUM_THREADS=n, DEAL_II_NUM_THREADS=n)
+        folders.append(os.path.join(work, "threads-" + n))
+        processes.append(start(roche, folders[-1], env))
+    for n, p in zip(("1", "2"), processes):
+        finish(p, f"{n} thread(s)")
+    same_as_reference(*folders)
+
+
+def mpi(roche, work):
+    """mpirun -np 2 against one process on the same mesh: equal to round-off (MPI_RELATIVE)."""
+    ref = reference(roche, work)
+    folder = seeded(work, "np2", ref)
+    mpiexec = os.environ.get("ROCHE_MPIEXEC", "mpirun")
+    finish(start(roche, folder, prefix=(mpiexec, "--allow-run-as-root", "--oversubscribe", "-np",
+                                        "2")), "mpirun -np 2")
+    expect(read_json(folder, "summary.json")["solver"]["n_processes"] == 2, "2 processes ran")
+    same_as_reference(ref, folder, relative=MPI_RELATIVE, ignore=("solver",))
+
+
+def inodes(folder, skip=("mesh-cache", "roche-history.json")):
+    """(path, inode, size, mtime) of every file below `folder` but `skip` at its top."""
+    files = {}
+    for root, dirs, names in os.walk(folder):
+        if root == folder:
+            dirs[:] = [d for d in dirs if d not in skip and not d.startswith("previous-")]
+            names = [n for n in names if n not in skip]
+        for name in names:
+            path = os.path.join(root, name)
+            st = os.lstat(path)
+            files[os.path.relpath(path, folder)] = (st.st_ino, st.st_size, st.st_mtime_ns)
+    return files
+
+
+def rerun(roche, work):
+    """A rerun into a used folder: the earlier results moved to previous-N intact (the same
+    files, inodes, sizes, times), the folder holds the new run's files only; a killed run's
+    files likewise; a rerun that stops on bad input changes nothing; --overwrite replaces the
+    results and keeps no copy; --overwrite with --resume is a usage error; other commands'
+    results in the folder stay."""
+    folder = reference(roche, work)
+    first = inodes(folder)
+    expect("steps.csv" in first and "run.json" in first, "the first run's files")
+    second = run(roche, ["run", "--output", folder] + ARGS)
+    expect(f"are now in '{folder}/previous-1'" in second.stdout, "the rerun says where they went")
+    expect(inodes(os.path.join(folder, "previous-1")) == first,
+           "previous-1 holds the first run's files, untouched")
+    now = inodes(folder)
+    expect(set(now) == set(first), "the folder holds the files of one run")
+    old_inodes = {v[0] for v in first.values()}
+    expect(not old_inodes & {v[0] for v in now.values()}, "every file in the folder is new")
+    same_as_reference(os.path.join(folder, "previous-1"), folder)
+
+    # A run killed after 3 rows, then a run without --resume: the killed run's files aside.
+    process = start_and_wait(roche, folder, lambda: attempts_logged(folder) >= 3,
+                             "killed after 3 rows")
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    killed = inodes(folder)
+    expect(read_json(folder, "run.json")["status"] == "running", "the killed run says running")
+    run(roche, ["run", "--output", folder] + ARGS)
+    expect(inodes(os.path.join(folder, "previous-2")) == killed,
+           "previous-2 holds the killed run's files, untouched")
+    expect(read_json(folder, "run.json")["status"] == "complete", "the folder's run is complete")
+    same_as_reference(os.path.join(folder, "previous-1"), folder)
+
+    # Bad input: nothing written, nothing moved.
+    before = inodes(folder, skip=())
+    bad = run(roche, ["run", "--output", folder, "--set", "Material/Cohesion (kPa)=-1"] + ARGS,
+              check=False)
+    expect(bad.returncode == 2, f"bad input exits 2 (got {bad.returncode})")
+    expect(inodes(folder, skip=()) == before, "a rerun that stops on bad input changes nothing")
+
+    usage = run(roche, ["run", "--overwrite", "--resume", "--output", folder] + ARGS, check=False)
+    expect(usage.returncode == 1 and "exclude each other" in usage.stderr,
+           "--overwrite --resume: usage error")
+
+    # --overwrite: the results replaced, no copy kept, the earlier copies left alone.
+    previous = {n: inodes(os.path.join(folder, n)) for n in ("previous-1", "previous-2")}
+    replaced = inodes(folder)
+    over = run(roche, ["run", "--overwrite", "--output", folder] + ARGS)
+    expect("are now in" not in over.stdout, "--overwrite moves nothing aside")
+    expect(sorted(n for n in os.listdir(folder) if n.startswith("previous-") or n.startswith("."))
+           == ["previous-1", "previous-2"], "no previous-3, no staging folder left")
+    expect({n: inodes(os.path.join(folder, n)) for n in previous} == previous,
+           "previous-1 and previous-2 untouched")
+    now = inodes(folder)
+    expect(set(now) == set(replaced) and
+           not {v[0] for v in replaced.values()} & {v[0] for v in now.values()},
+           "--overwrite: the folder holds the new run's files only")
+    same_as_reference(os.path.join(folder, "previous-1"), folder)
+
+    # Another command into the same folder (a case folder): the run's results stay.
+    steps = os.lstat(os.path.join(folder, "steps.csv")).st_ino
+    other = run(roche, ["surface", "--output", folder, "--set", "Output/Plots=false", ELLIPSOID])
+    expect("are now in" not in other.stdout and
+           os.lstat(os.path.join(folder, "steps.csv")).st_ino == steps,
+           "roche surface leaves the run's results in place")
+    again = run(roche, ["surface", "--output", folder, "--set", "Output/Plots=false", ELLIPSOID])
+    moved = os.listdir(os.path.join(folder, "previous-3"))
+    expect("surface.json" in moved and "steps.csv" not in moved and
+           os.lstat(os.path.join(folder, "steps.csv")).st_ino == steps,
+           f"a second roche surface moves only its own results aside ({sorted(moved)})")
+
+
 def main():
     roche, check, work = sys.argv[1:4]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     {"sigterm_resume": sigterm_resume, "sigint": sigint, "kill_in_onset": kill_in_onset,
-     "second_run": second_run, "run_json_failed": run_json_failed}[check](roche, work)
+     "second_run": second_run, "run_json_failed": run_json_failed, "kill_random": kill_random,
+     "concurrent": concurrent, "threads": threads, "mpi": mpi, "rerun": rerun}[check](roche, work)
 
 
 if __name__ == "__main__":
