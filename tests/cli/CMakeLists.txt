@@ -102,11 +102,25 @@ endforeach()
 # a run with status "interrupted" and one line on how to resume, the resume gives the same
 # steps.csv and summary as an uninterrupted run, so does a kill -9 in the onset refinement; a
 # second run into a folder in use stops at once; run.json records a failed run.
-foreach(_check sigterm_resume sigint kill_in_onset second_run run_json_failed)
+# Same answer every time: kill -9 at a seeded pseudo-random row + --resume, two concurrent
+# identical runs, 1 against 2 threads, all bit for bit but the timing columns; mpirun -np 2
+# against 1 to round-off. A rerun into a used folder moves the earlier results to previous-N
+# (--overwrite replaces them, bad input changes nothing, other commands' results stay).
+foreach(_check sigterm_resume sigint kill_in_onset second_run run_json_failed kill_random
+               concurrent threads mpi rerun)
   add_test(NAME cli.run_folder.${_check}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_folder.py
                    $<TARGET_FILE:roche> ${_check} ${PROJECT_BINARY_DIR}/tests/run-folder/${_check}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.run_folder.${_check} PROPERTIES LABELS "cli;run" TIMEOUT 900)
+  set_tests_properties(cli.run_folder.${_check} PROPERTIES LABELS "cli;run" TIMEOUT 900
+                       ENVIRONMENT "ROCHE_MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endforeach()
+
+# Defect 5: concurrent meshings of one input give byte-identical meshes (tests/cli/
+# check_mesh_reproducible.py: 4 rounds of 3 at once while other roche processes start).
+add_test(NAME cli.mesh_reproducible
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_reproducible.py
+                 $<TARGET_FILE:roche> ${PROJECT_BINARY_DIR}/tests/mesh-reproducible 4
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.mesh_reproducible PROPERTIES LABELS "cli;mesh" TIMEOUT 600)
 

@@ -36,9 +36,14 @@ ARGS = ["--set", "Mesh/Element size (km)=4", "--set", "Output/Plots=false",
 # resumed repeats the uninterrupted one bit for bit (docs/run.md#checkpoints).
 TIMING_COLUMNS = ("assembly_s", "linear_solve_s", "wall_s")
 TIMING_KEYS = ("wall_s",)
-# mpirun -np 2 against -np 1: the parallel sums differ in their order, so the numbers agree to
-# round-off only: 1e-6 relative, or 2 units of the last printed digit (docs/run.md#checkpoints).
-MPI_RELATIVE = 1e-6
+# mpirun -np 2 against -np 1: the AMG hierarchy is built on the partitioned matrix and the
+# parallel sums add in another order, so the solver's effort differs (Newton and Krylov counts,
+# the residual at convergence: MPI_EFFORT, not compared) and the numbers agree to round-off of
+# the Newton tolerance: measured 2.8e-6 relative at most (plastic_strain_increment), allowed
+# MPI_RELATIVE = 1e-5 (or 2 units of the last printed digit); the phases, decisions and
+# distances are the same text (docs/run.md#checkpoints).
+MPI_RELATIVE = 1e-5
+MPI_EFFORT = ("newton_iterations", "linear_iterations", "final_residual")
 
 
 def expect(condition, message):
@@ -136,7 +141,7 @@ def close_json(a, b, relative, where=""):
         expect(False, f"summary{where}: {a!r} vs {b!r}")
 
 
-def same_as_reference(ref, folder, relative=0.0, ignore=()):
+def same_as_reference(ref, folder, relative=0.0, ignore=(), skip=()):
     """steps.csv and summary.json of `folder` as those of `ref`: every column and key but the
     timing ones the same text (relative = 0), or numbers within `relative`."""
     a, b = rows(ref), rows(folder)
@@ -149,11 +154,11 @@ def same_as_reference(ref, folder, relative=0.0, ignore=()):
         if set(x) != set(y):
             expect(False, f"row {i}: other columns")
         for k in x:
-            if k in TIMING_COLUMNS:
+            if k in TIMING_COLUMNS or k in skip:
                 continue
             if x[k] != y[k] and not (relative > 0 and close_text(x[k], y[k], relative)):
                 expect(False, f"row {i} {k}: {x[k]} vs {y[k]}")
-    print(f"ok:   steps.csv: {len(b)} rows, every column but {', '.join(TIMING_COLUMNS)} "
+    print(f"ok:   steps.csv: {len(b)} rows, every column but {', '.join(TIMING_COLUMNS + skip)} "
           + ("the same" if relative == 0 else f"within {relative:g} relative"))
     sa = without_timing(read_json(ref, "summary.json"))
     sb = without_timing(read_json(folder, "summary.json"))
@@ -327,10 +332,10 @@ def mpi(roche, work):
     finish(start(roche, folder, prefix=(mpiexec, "--allow-run-as-root", "--oversubscribe", "-np",
                                         "2")), "mpirun -np 2")
     expect(read_json(folder, "summary.json")["solver"]["n_processes"] == 2, "2 processes ran")
-    same_as_reference(ref, folder, relative=MPI_RELATIVE, ignore=("solver",))
+    same_as_reference(ref, folder, relative=MPI_RELATIVE, ignore=("solver",), skip=MPI_EFFORT)
 
 
-def inodes(folder, skip=("mesh-cache", "roche-history.json")):
+def inodes(folder, skip=("mesh-cache", "roche-history.json", "roche.lock")):
     """(path, inode, size, mtime) of every file below `folder` but `skip` at its top."""
     files = {}
     for root, dirs, names in os.walk(folder):
@@ -363,16 +368,19 @@ def rerun(roche, work):
     expect(not old_inodes & {v[0] for v in now.values()}, "every file in the folder is new")
     same_as_reference(os.path.join(folder, "previous-1"), folder)
 
-    # A run killed after 3 rows, then a run without --resume: the killed run's files aside.
-    process = start_and_wait(roche, folder, lambda: attempts_logged(folder) >= 3,
+    # A run killed after 3 rows (it moved the second run's files to previous-2), then a run
+    # without --resume: the killed run's files aside.
+    # (The folder holds the complete run's steps.csv until the new run has moved it aside.)
+    process = start_and_wait(roche, folder, lambda: os.path.isdir(
+        os.path.join(folder, "previous-2")) and attempts_logged(folder) >= 3,
                              "killed after 3 rows")
     process.send_signal(signal.SIGKILL)
     process.wait()
     killed = inodes(folder)
     expect(read_json(folder, "run.json")["status"] == "running", "the killed run says running")
     run(roche, ["run", "--output", folder] + ARGS)
-    expect(inodes(os.path.join(folder, "previous-2")) == killed,
-           "previous-2 holds the killed run's files, untouched")
+    expect(inodes(os.path.join(folder, "previous-3")) == killed,
+           "previous-3 holds the killed run's files, untouched")
     expect(read_json(folder, "run.json")["status"] == "complete", "the folder's run is complete")
     same_as_reference(os.path.join(folder, "previous-1"), folder)
 
@@ -388,14 +396,15 @@ def rerun(roche, work):
            "--overwrite --resume: usage error")
 
     # --overwrite: the results replaced, no copy kept, the earlier copies left alone.
-    previous = {n: inodes(os.path.join(folder, n)) for n in ("previous-1", "previous-2")}
+    previous = {n: inodes(os.path.join(folder, n))
+                for n in ("previous-1", "previous-2", "previous-3")}
     replaced = inodes(folder)
     over = run(roche, ["run", "--overwrite", "--output", folder] + ARGS)
     expect("are now in" not in over.stdout, "--overwrite moves nothing aside")
     expect(sorted(n for n in os.listdir(folder) if n.startswith("previous-") or n.startswith("."))
-           == ["previous-1", "previous-2"], "no previous-3, no staging folder left")
+           == ["previous-1", "previous-2", "previous-3"], "no previous-4, no staging folder left")
     expect({n: inodes(os.path.join(folder, n)) for n in previous} == previous,
-           "previous-1 and previous-2 untouched")
+           "previous-1, -2 and -3 untouched")
     now = inodes(folder)
     expect(set(now) == set(replaced) and
            not {v[0] for v in replaced.values()} & {v[0] for v in now.values()},
@@ -409,7 +418,7 @@ def rerun(roche, work):
            os.lstat(os.path.join(folder, "steps.csv")).st_ino == steps,
            "roche surface leaves the run's results in place")
     again = run(roche, ["surface", "--output", folder, "--set", "Output/Plots=false", ELLIPSOID])
-    moved = os.listdir(os.path.join(folder, "previous-3"))
+    moved = os.listdir(os.path.join(folder, "previous-4"))
     expect("surface.json" in moved and "steps.csv" not in moved and
            os.lstat(os.path.join(folder, "steps.csv")).st_ino == steps,
            f"a second roche surface moves only its own results aside ({sorted(moved)})")
