@@ -23,7 +23,7 @@ namespace roche::mesh {
 namespace {
 
 // Bump when the mesher or the file layout changes: old cache entries are then ignored.
-constexpr const char *mesher_version = "roche-mesh-4";
+constexpr const char *mesher_version = "roche-mesh-5"; // 5: gmsh on the worker's own thread
 
 struct Fnv1a {
   std::uint64_t h = 1469598103934665603ull;

@@ -6,6 +6,9 @@ set(DATA tests/cli/data)
 roche_add_cli_test(help EXPECT_OUTPUT "analytic-map" "print-parameters" ARGS --help)
 roche_add_cli_test(version EXPECT_OUTPUT "^roche [0-9]+\\.[0-9]+" ARGS --version)
 roche_add_cli_test(help_command EXPECT_OUTPUT "d_disrupt" ARGS help analytic)
+# Defect 9: the help spelled the one-letter option --j; --overwrite is offered (issue 18).
+roche_add_cli_test(help_sweep_options EXPECT_OUTPUT "  -j N +variants run at the same time"
+                   "--overwrite +replace this command's earlier results" ARGS help sweep)
 roche_add_cli_test(print_parameters EXPECT_OUTPUT "Cohesion \\(kPa\\)" "Friction angle \\(deg\\)"
                    "Start distance \\(primary radii\\)" ARGS print-parameters analytic)
 
