@@ -37,10 +37,12 @@ std::filesystem::path rank_file(const std::filesystem::path &file, MPI_Comm comm
                          std::to_string(dealii::Utilities::MPI::this_mpi_process(comm)));
 }
 
-/// The attempt index the FE file `file` (of this process) was written at, if it can be read.
-std::optional<std::uint64_t> written_at(const std::filesystem::path &file) {
+/// The run id and the attempt index the FE file `file` (of this process) was written at, if it
+/// can be read.
+std::optional<std::pair<std::string, std::uint64_t>> written_at(const std::filesystem::path &file) {
   try {
-    return ArchiveReader::read(file, "fe-load-path", 1).get<std::uint64_t>("sequence");
+    const auto r = ArchiveReader::read(file, "fe-load-path", 1);
+    return std::make_pair(r.header().run_id, r.get<std::uint64_t>("sequence"));
   } catch (const std::exception &) {
     return std::nullopt;
   }
@@ -68,10 +70,16 @@ solver::StepperState RunCheckpoint::open(bool force) {
   if (sequence_ != checkpoint.state.next_index)
     throw InputError(stepper_file_.string() + " is malformed: its attempt index differs from "
                                               "the one it was written at");
-  // A kill between the FE file and the stepper file leaves the previous FE file of this moment.
+  // A kill between the FE file and the stepper file leaves the previous FE file of this moment
+  // (the new one intact, of this run and the next moment, or not yet there: the writes are
+  // atomic). A damaged file, or one of another run, is refused, naming it.
   chosen_load_path_file_ = load_path_file_;
-  if (written_at(rank_file(load_path_file_, comm_)) != sequence_ &&
-      written_at(rank_file(previous_load_path_file_, comm_)) == sequence_)
+  const auto own = rank_file(load_path_file_, comm_);
+  const auto written = written_at(own);
+  const auto previous = written_at(rank_file(previous_load_path_file_, comm_));
+  const bool next_moment = written && written->first == run_id_ && written->second != sequence_;
+  if ((next_moment || !std::filesystem::exists(own)) && previous &&
+      *previous == std::make_pair(run_id_, sequence_))
     chosen_load_path_file_ = previous_load_path_file_;
   solver::check_free_body_checkpoint(chosen_load_path_file_, {run_id_, input_key_, sequence_},
                                      comm_);

@@ -7,11 +7,22 @@
   sigint           SIGINT: exit 130, the same line
   kill_in_onset    kill -9 during the onset refinement, then --resume: no duplicated or missing
                    attempt index, the same steps.csv and summary as an uninterrupted run
+                   (defect 4)
   second_run       a second run into a folder in use stops at once (exit 2, one line naming the
                    first one's pid) and changes nothing; after a kill -9 of the first, the
                    stale lock is taken over
   run_json_failed  a run that fails after its start (fields/ is a file) exits 2 with one line
                    naming the folder and leaves run.json "failed" with the error
+  kill_random      kill -9 once a seeded pseudo-random number of rows is in steps.csv, then
+                   --resume: the same steps.csv and summary as an uninterrupted run
+  concurrent       two identical runs at the same time, each meshing for itself: the same
+  threads          OMP_NUM_THREADS / DEAL_II_NUM_THREADS 1 against 2: the same
+  mpi              mpirun -np 2 against one process: the same to round-off (MPI_RELATIVE)
+  rerun            reruns into a used folder: earlier results moved to previous-N intact,
+                   --overwrite replaces them, bad input changes nothing, other commands' stay
+
+"The same" is every column of steps.csv but the timing ones and every key of summary.json but
+wall_s, as text.
 
 usage: check_run_folder.py ROCHE CHECK WORKDIR
 """
