@@ -248,6 +248,14 @@ def second_run(roche, work):
     first = start_and_wait(roche, folder, lambda: attempts_logged(folder) >= 2, "the second starts")
     # Stop the first in place, so that the folder does not change while the second looks at it.
     first.send_signal(signal.SIGSTOP)
+    # The signal is delivered asynchronously: wait until the kernel reports it stopped ("T").
+    deadline = time.time() + 10
+    while time.time() < deadline:
+        with open(f"/proc/{first.pid}/stat") as f:
+            if f.read().rsplit(")", 1)[1].split()[0] == "T":
+                break
+        time.sleep(0.01)
+    time.sleep(0.2)  # a write the kernel had in flight lands
     before = snapshot(folder)
     start = time.time()
     second = run(roche, ["run", "--output", folder] + ARGS, check=False)
