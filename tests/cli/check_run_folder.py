@@ -41,6 +41,8 @@ import time
 ELLIPSOID = "cases/phobos-ellipsoid/phobos-ellipsoid.prm"
 ARGS = ["--set", "Mesh/Element size (km)=4", "--set", "Output/Plots=false",
         "--set", "Orbit/End distance (primary radii)=2.1", ELLIPSOID]
+# The rerun checks need no onset: to 2.6 R_M (9 attempts, a few seconds each run).
+SHORT = ARGS[:-3] + ["--set", "Orbit/End distance (primary radii)=2.6", ELLIPSOID]
 # Timing columns of steps.csv and keys of summary.json: the only ones two runs of one input may
 # differ in. Every other column and key must be the same text: the linear solver starts afresh
 # at every checkpoint (LinearSolver::reset), as a resumed process does, so a run stopped and
@@ -107,8 +109,8 @@ def attempts_logged(folder, phase=None):
     return sum(1 for line in lines if phase is None or f",{phase}," in line)
 
 
-def start_and_wait(roche, folder, condition, what):
-    process = subprocess.Popen([roche, "run", "--output", folder] + ARGS,
+def start_and_wait(roche, folder, condition, what, args=ARGS):
+    process = subprocess.Popen([roche, "run", "--output", folder] + args,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 600
     while time.time() < deadline and process.poll() is None and not condition():
@@ -374,10 +376,11 @@ def rerun(roche, work):
     files likewise; a rerun that stops on bad input changes nothing; --overwrite replaces the
     results and keeps no copy; --overwrite with --resume is a usage error; other commands'
     results in the folder stay."""
-    folder = reference(roche, work)
+    folder = os.path.join(work, "rerun")
+    run(roche, ["run", "--output", folder] + SHORT)
     first = inodes(folder)
     expect("steps.csv" in first and "run.json" in first, "the first run's files")
-    second = run(roche, ["run", "--output", folder] + ARGS)
+    second = run(roche, ["run", "--output", folder] + SHORT)
     expect(f"are now in '{folder}/previous-1'" in second.stdout, "the rerun says where they went")
     expect(inodes(os.path.join(folder, "previous-1")) == first,
            "previous-1 holds the first run's files, untouched")
@@ -392,12 +395,12 @@ def rerun(roche, work):
     # (The folder holds the complete run's steps.csv until the new run has moved it aside.)
     process = start_and_wait(roche, folder, lambda: os.path.isdir(
         os.path.join(folder, "previous-2")) and attempts_logged(folder) >= 3,
-                             "killed after 3 rows")
+                             "killed after 3 rows", SHORT)
     process.send_signal(signal.SIGKILL)
     process.wait()
     killed = inodes(folder)
     expect(read_json(folder, "run.json")["status"] == "running", "the killed run says running")
-    run(roche, ["run", "--output", folder] + ARGS)
+    run(roche, ["run", "--output", folder] + SHORT)
     expect(inodes(os.path.join(folder, "previous-3")) == killed,
            "previous-3 holds the killed run's files, untouched")
     expect(read_json(folder, "run.json")["status"] == "complete", "the folder's run is complete")
@@ -405,12 +408,12 @@ def rerun(roche, work):
 
     # Bad input: nothing written, nothing moved.
     before = inodes(folder, skip=())
-    bad = run(roche, ["run", "--output", folder, "--set", "Material/Cohesion (kPa)=-1"] + ARGS,
+    bad = run(roche, ["run", "--output", folder, "--set", "Material/Cohesion (kPa)=-1"] + SHORT,
               check=False)
     expect(bad.returncode == 2, f"bad input exits 2 (got {bad.returncode})")
     expect(inodes(folder, skip=()) == before, "a rerun that stops on bad input changes nothing")
 
-    usage = run(roche, ["run", "--overwrite", "--resume", "--output", folder] + ARGS, check=False)
+    usage = run(roche, ["run", "--overwrite", "--resume", "--output", folder] + SHORT, check=False)
     expect(usage.returncode == 1 and "exclude each other" in usage.stderr,
            "--overwrite --resume: usage error")
 
@@ -418,7 +421,7 @@ def rerun(roche, work):
     previous = {n: inodes(os.path.join(folder, n))
                 for n in ("previous-1", "previous-2", "previous-3")}
     replaced = inodes(folder)
-    over = run(roche, ["run", "--overwrite", "--output", folder] + ARGS)
+    over = run(roche, ["run", "--overwrite", "--output", folder] + SHORT)
     expect("are now in" not in over.stdout, "--overwrite moves nothing aside")
     expect(sorted(n for n in os.listdir(folder) if n.startswith("previous-") or n.startswith("."))
            == ["previous-1", "previous-2", "previous-3"], "no previous-4, no staging folder left")
