@@ -6,6 +6,9 @@ add_library(roche_analytic STATIC
   admissible_field_bound.cc
   root_search.cc
   analytic_map.cc
-  ellipsoid_potential.cc)
-target_link_libraries(roche_analytic PUBLIC roche_base Boost::headers OpenMP::OpenMP_CXX)
+  ellipsoid_potential.cc
+  elastic_ellipsoid.cc
+  elastic_first_yield.cc)
+target_link_libraries(roche_analytic PUBLIC roche_base Boost::headers OpenMP::OpenMP_CXX
+                      PRIVATE Eigen3::Eigen)
 target_compile_options(roche_analytic PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 #include "app/analytic_report.h"
 
 #include "analytic/admissible_field_bound.h"
+#include "analytic/elastic_first_yield.h"
 #include "analytic/holsapple.h"
 #include "analytic/roche_limits.h"
 #include "analytic/shape_integrals.h"
@@ -68,6 +69,22 @@ Json analytic_limits(const CaseSystem &system, const solver::OrbitParameters &or
                                                               disrupt_search_max_RM * R);
   j["d_bound_admissible_RM"] = admissible.distance ? Json(*admissible.distance / R) : Json();
   j["d_bound_admissible_status"] = admissible.explanation();
+  // The exact elastic field is statically admissible too, so its first yield is both the
+  // closed-form first yield of a cohesive ellipsoid and a second safe bound on its collapse
+  // (docs/theory.md#d-yield-elastic).
+  const auto first_yield = analytic::elastic_first_yield(
+      s, search_cone, strength, system.material.youngs_modulus, system.material.poisson_ratio,
+      R + s.a, disrupt_search_max_RM * R);
+  const auto &fy = first_yield.search;
+  j["d_yield_elastic_RM"] = fy.distance ? Json(*fy.distance / R) : Json();
+  j["d_yield_elastic_status"] = fy.explanation();
+  j["yield_elastic_point_km"] =
+      fy.distance
+          ? Json(std::array<double, 3>{first_yield.point[0] / 1e3, first_yield.point[1] / 1e3,
+                                       first_yield.point[2] / 1e3})
+          : Json();
+  j["elastic_utilisation_far_RM"] = disrupt_search_max_RM;
+  j["elastic_utilisation_far"] = first_yield.utilisation_at_start;
   j["deeve_km"] = std::array<double, 3>{s.a / 1e3, s.b / 1e3, s.c / 1e3};
   j["deeve_source"] = system.deeve_source;
   j["A"] = A;
@@ -143,7 +160,8 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
       {"d_strip, full balance before expansion (paper Eq. 12)", "d_strip_full_RM"},
       {"d_disrupt, Holsapple volume-averaged DP", "d_disrupt_RM"},
       {"d_bound_average: no equilibrium closer (= d_disrupt)", "d_bound_average_RM"},
-      {"d_bound_admissible: safe farther out (5/2 sigma_bar)", "d_bound_admissible_RM"}};
+      {"d_bound_admissible: safe farther out (5/2 sigma_bar)", "d_bound_admissible_RM"},
+      {"d_yield_elastic: exact elastic field first at yield", "d_yield_elastic_RM"}};
   std::size_t width = 0;
   for (const auto &row : rows)
     width = std::max(width, std::string(row.label).size());
@@ -166,11 +184,18 @@ void print_analytic_table(const CaseSystem &system, const Json &limits, std::ost
   if (d_admissible != limits.end() && d_admissible->is_null() &&
       admissible_status != limits.end() && admissible_status->is_string())
     out << "  d_bound_admissible: " << admissible_status->get<std::string>() << "\n";
+  const auto d_elastic = limits.find("d_yield_elastic_RM");
+  const auto elastic_status = limits.find("d_yield_elastic_status");
+  if (d_elastic != limits.end() && d_elastic->is_null() && elastic_status != limits.end() &&
+      elastic_status->is_string())
+    out << "  d_yield_elastic: " << elastic_status->get<std::string>() << "\n";
   // The bracket is a theorem for the homogeneous ellipsoid only
   // (docs/theory.md#limit-analysis-bracket).
   if (system.shape.ellipsoid_semiaxes)
     out << "  collapse bracket (ellipsoid, quadrupole tide, associated flow): d_bound_average <= "
-           "d_collapse <= d_bound_admissible\n";
+           "d_collapse <= min(d_bound_admissible, d_yield_elastic)\n"
+           "  d_yield_elastic: where a cohesive ellipsoid's FE first yield (skin depth 0) "
+           "converges\n";
   else
     out << "  d_bound_*: the collapse bracket of the DEEVE (quadrupole tide, associated flow), not "
            "a bound for this shape\n";

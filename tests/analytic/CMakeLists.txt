@@ -1,6 +1,6 @@
 roche_add_gtest(test_analytic
   SOURCES test_shape_integrals.cc test_roche_limits.cc test_holsapple.cc
-          test_admissible_field_bound.cc
+          test_admissible_field_bound.cc test_elastic_first_yield.cc
   LIBS roche_analytic roche_materials roche_loads
   DEALII
   LABELS analytic)

@@ -19,9 +19,10 @@ roche_add_cli_test(run_error_end_beyond_start EXPECT_ERROR "Orbit/End distance"
 roche_add_cli_test(run_error_resume_without_checkpoint EXPECT_ERROR "--resume: no checkpoint"
                    ARGS run --resume cases/phobos-ellipsoid/phobos-ellipsoid.prm)
 
-# The limit-analysis bracket of the ellipsoid against the FE collapse at 4 and 40 kPa, and
-# `roche critical-cohesion` on the 4 km DEEVE at one distance (tests/run/check_bounds.py).
-foreach(_check collapse_within_bounds critical_cohesion_deeve)
+# The limit-analysis bracket of the ellipsoid against the FE collapse at 4 and 40 kPa,
+# `roche critical-cohesion` on the 4 km DEEVE at one distance, and the cohesive first yield of P1
+# and P2 against the exact elastic ellipsoid (tests/run/check_bounds.py).
+foreach(_check collapse_within_bounds critical_cohesion_deeve first_yield_exact)
   add_test(NAME run.${_check}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bounds.py
                    $<TARGET_FILE:roche> ${_check} ${PROJECT_BINARY_DIR}/tests/run-output/${_check}

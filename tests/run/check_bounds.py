@@ -2,7 +2,7 @@
 the FE collapse, and `roche critical-cohesion` end to end (docs/run.md#critical-cohesion).
 
 usage: check_bounds.py ROCHE CHECK WORKDIR
-CHECK: collapse_within_bounds | critical_cohesion_deeve
+CHECK: collapse_within_bounds | critical_cohesion_deeve | first_yield_exact
 """
 import csv
 import json
@@ -48,6 +48,51 @@ def collapse_within_bounds(roche, work):
         print(f"C = {cohesion} kPa: collapse [{outer}, {inner}] R_M, bounds [{lower}, {upper}]")
         expect(lower <= inner and outer <= upper,
                f"C = {cohesion} kPa: collapse inside d_bound_average <= d <= d_bound_admissible")
+        # The exact elastic field is admissible too: no collapse outside its first yield
+        # (measured 2.1665 R_M at 4 kPa, 1.5544 at 40 kPa, where it is the tighter bound).
+        elastic = limits["d_yield_elastic_RM"]
+        expect(outer <= elastic, f"C = {cohesion} kPa: collapse inside d_yield_elastic {elastic}")
+
+
+def first_yield_exact(roche, work):
+    # The cohesive onset against its closed form (docs/theory.md#d-yield-elastic): at 40 kPa the
+    # DEEVE is elastic far out (largest utilisation 0.20) and first yields at its centre, at the
+    # d_yield_elastic of `roche analytic`. The classic first yield (skin depth 0) of P1 and of P2
+    # on the 2 km mesh, each with its two-mesh error estimate (coarse mesh 2.83 km), must hold
+    # the exact distance within that estimate and within 0.4 %, near the centre, and the two
+    # degrees must agree within their estimates. Measured (bench/study/onset_convergence.py):
+    # exact 1.55444; 2 km: P1 1.5580 (+0.23 %), P2 1.5568 (+0.15 %). On the 2.83 km mesh the P2
+    # estimate (0.0079) falls short of its error (0.0094): P2 is not yet in its asymptotic range
+    # there (successive differences 0.005, 0.007 R_M from 4 km).
+    common = ["--set", "Mesh/Element size (km)=2", "--set", "Loads/Tide=quadrupole",
+              "--set", "Material/Cohesion (kPa)=40", "--set", "Orbit/Onset skin depth (km)=0",
+              "--set", "Orbit/Onset measure=yield below skin",
+              "--set", "Orbit/End distance (primary radii)=1.5",
+              "--set", "Orbit/Collapse tolerance (primary radii)=2.5e-4",
+              "--set", "Orbit/Cycle spacing (primary radii)=0", "--set", "Solver/Output format=none"]
+    run(roche, ["analytic", "--output", os.path.join(work, "analytic")] + common + [ELLIPSOID])
+    limits = load(os.path.join(work, "analytic", "analytic.json"))
+    exact = limits["d_yield_elastic_RM"]
+    expect(exact is not None and 1.5 < exact < 1.6, f"d_yield_elastic = {exact} R_M")
+    centre = limits["yield_elastic_point_km"]
+    expect(max(abs(c) for c in centre) < 1e-3, f"the exact field yields first at the centre {centre}")
+    found = {}
+    for degree in ("1", "2"):
+        out = os.path.join(work, f"p{degree}")
+        run(roche, ["run", "--output", out, "--set", "Output/Plots=false",
+                    "--set", f"Solver/Element degree={degree}",
+                    "--set", "Accuracy/Error estimate=two-mesh"] + common + [ELLIPSOID])
+        s = load(os.path.join(out, "summary.json"))
+        d, error = s["d_yield_RM"], s["d_yield_error_RM"]
+        point = s["yield_point"]["body_km"]
+        print(f"P{degree}: d_yield {d} +- {error} R_M at {point} km; exact {exact}")
+        expect(abs(d - exact) <= error, f"P{degree}: the exact distance within the error estimate")
+        expect(abs(d - exact) <= 0.004 * exact, f"P{degree}: within 0.4 % of the exact distance")
+        expect(sum(c * c for c in point) ** 0.5 < 2 * 2.0,
+               f"P{degree}: first yield within two element sizes of the centre")
+        found[degree] = (d, error)
+    (d1, e1), (d2, e2) = found["1"], found["2"]
+    expect(abs(d1 - d2) <= e1 + e2, f"P1 and P2 agree within their estimates ({d1}, {d2})")
 
 
 def critical_cohesion_deeve(roche, work):
@@ -99,7 +144,8 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     {"collapse_within_bounds": collapse_within_bounds,
-     "critical_cohesion_deeve": critical_cohesion_deeve}[check](roche, work)
+     "critical_cohesion_deeve": critical_cohesion_deeve,
+     "first_yield_exact": first_yield_exact}[check](roche, work)
 
 
 if __name__ == "__main__":

@@ -1,8 +1,8 @@
 # Tests of the free-body FE solver against closed forms (docs/solver.md §5). Small meshes; the
 # larger versions are benchmarks (bench/solver).
-add_library(roche_solver_test_support STATIC solver_test_support.cc elastic_ellipsoid.cc
-                                             field_file_probe.cc)
-target_link_libraries(roche_solver_test_support PUBLIC roche_solver roche_materials roche_loads)
+add_library(roche_solver_test_support STATIC solver_test_support.cc field_file_probe.cc)
+target_link_libraries(roche_solver_test_support PUBLIC roche_solver roche_materials roche_loads
+                                                       roche_analytic)
 roche_use_dealii(roche_solver_test_support)
 
 roche_add_gtest(test_solver

@@ -1,35 +1,32 @@
 #pragma once
-// The exact elastic state of a homogeneous, traction-free ellipsoid under a body force linear in
-// position and aligned with its axes, f = rho (B_1 x_1, B_2 x_2, B_3 x_3) per unit volume (its own
-// self-gravity, the quadrupole tide and synchronous rotation are of this form). The displacement
-// u_i = x_i (alpha_i + sum_j beta_ij x_j^2) is cubic and the stress quadratic; the twelve
-// coefficients follow from equilibrium (3 equations) and from the traction vanishing on the
-// whole surface (9), a linear system solved numerically. Small strain, isotropic, no prestress.
+// The exact elastic ellipsoid of analytic/elastic_ellipsoid.h in the solver tests' types.
+#include "analytic/elastic_ellipsoid.h"
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
-
-#include <array>
 
 namespace roche::solver::test {
 
 class ElasticEllipsoid {
 public:
-  /// Semi-axes a [m]; rho B: body force per unit volume and unit length [N m^-4] along each
-  /// axis; E [Pa], nu [-].
   ElasticEllipsoid(const std::array<double, 3> &a, const std::array<double, 3> &rho_B, double E,
-                   double nu);
-  dealii::SymmetricTensor<2, 3> stress(const dealii::Point<3> &x) const;
-  /// Largest |residual| of the twelve conditions relative to the body-force scale (a check of
-  /// the solve).
-  double residual() const { return residual_; }
+                   double nu)
+      : exact_(a, rho_B, E, nu) {}
+  dealii::SymmetricTensor<2, 3> stress(const dealii::Point<3> &x) const {
+    const auto s = exact_.stress({x[0], x[1], x[2]});
+    dealii::SymmetricTensor<2, 3> t;
+    t[0][0] = s[0];
+    t[1][1] = s[1];
+    t[2][2] = s[2];
+    t[0][1] = s[3];
+    t[0][2] = s[4];
+    t[1][2] = s[5];
+    return t;
+  }
+  double residual() const { return exact_.residual(); }
 
 private:
-  /// Equilibrium and traction conditions for coefficients c = (alpha_i, beta_ij).
-  std::array<double, 12> conditions(const std::array<double, 12> &c) const;
-  std::array<double, 3> a_, rho_B_;
-  double lambda_, mu_;
-  std::array<double, 12> c_{};
-  double residual_ = 0;
+  analytic::ElasticEllipsoid exact_;
 };
 
 } // namespace roche::solver::test

@@ -1,11 +1,11 @@
-#include "elastic_ellipsoid.h"
+#include "analytic/elastic_ellipsoid.h"
 
-#include <deal.II/lac/full_matrix.h>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
 
-namespace roche::solver::test {
+namespace roche::analytic {
 
 namespace {
 double alpha(const std::array<double, 12> &c, unsigned i) {
@@ -29,18 +29,19 @@ ElasticEllipsoid::ElasticEllipsoid(const std::array<double, 3> &a,
   // The conditions are affine in c: columns from unit vectors, right-hand side from c = 0.
   const std::array<double, 12> zero{};
   const auto f0 = conditions(zero);
-  dealii::FullMatrix<double> A(12, 12);
+  Eigen::Matrix<double, 12, 12> A;
+  Eigen::Matrix<double, 12, 1> rhs;
   for (unsigned k = 0; k < 12; ++k) {
     std::array<double, 12> e{};
     e[k] = 1;
     const auto fk = conditions(e);
     for (unsigned r = 0; r < 12; ++r)
       A(r, k) = fk[r] - f0[r];
+    rhs(k) = -f0[k];
   }
-  A.gauss_jordan();
-  for (unsigned r = 0; r < 12; ++r)
-    for (unsigned k = 0; k < 12; ++k)
-      c_[r] -= A(r, k) * f0[k];
+  const Eigen::Matrix<double, 12, 1> solution = A.fullPivLu().solve(rhs);
+  for (unsigned k = 0; k < 12; ++k)
+    c_[k] = solution(k);
   double scale = 0;
   for (const double b : rho_B_)
     scale = std::max(scale, std::abs(b));
@@ -79,7 +80,7 @@ std::array<double, 12> ElasticEllipsoid::conditions(const std::array<double, 12>
   return f;
 }
 
-dealii::SymmetricTensor<2, 3> ElasticEllipsoid::stress(const dealii::Point<3> &x) const {
+ElasticEllipsoid::Stress ElasticEllipsoid::stress(const std::array<double, 3> &x) const {
   std::array<double, 3> eps{};
   double theta = 0;
   for (unsigned i = 0; i < 3; ++i) {
@@ -88,13 +89,16 @@ dealii::SymmetricTensor<2, 3> ElasticEllipsoid::stress(const dealii::Point<3> &x
       eps[i] += gamma(c_, i, j) * x[j] * x[j];
     theta += eps[i];
   }
-  dealii::SymmetricTensor<2, 3> s;
-  for (unsigned i = 0; i < 3; ++i) {
-    s[i][i] = lambda_ * theta + 2 * mu_ * eps[i];
-    for (unsigned j = i + 1; j < 3; ++j)
-      s[i][j] = 2 * mu_ * (beta(c_, i, j) + beta(c_, j, i)) * x[i] * x[j];
-  }
+  Stress s{};
+  for (unsigned i = 0; i < 3; ++i)
+    s[i] = lambda_ * theta + 2 * mu_ * eps[i];
+  const auto shear = [&](unsigned i, unsigned j) {
+    return 2 * mu_ * (beta(c_, i, j) + beta(c_, j, i)) * x[i] * x[j];
+  };
+  s[3] = shear(0, 1);
+  s[4] = shear(0, 2);
+  s[5] = shear(1, 2);
   return s;
 }
 
-} // namespace roche::solver::test
+} // namespace roche::analytic
