@@ -146,6 +146,15 @@ double largest_elastic_cone_excess(const SatelliteSystem &s, const DruckerPrager
   return excess;
 }
 
+double elastic_critical_cohesion(const SatelliteSystem &s, const DruckerPragerCone &cone, double E,
+                                 double nu, double d) {
+  if (!(cone.k_per_cohesion > 0))
+    throw InputError("the elastic critical cohesion needs a cone with k proportional to C");
+  std::array<double, 3> where{};
+  return std::max(0.0, largest_elastic_cone_excess(s, cone, 0, E, nu, d, where)) /
+         cone.k_per_cohesion;
+}
+
 ElasticFirstYield elastic_first_yield(const SatelliteSystem &s, const DruckerPragerCone &cone,
                                       double cohesion, double E, double nu, double d_min,
                                       double d_max) {

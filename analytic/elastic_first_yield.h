@@ -40,6 +40,12 @@ double largest_elastic_cone_excess(const SatelliteSystem &system, const DruckerP
                                    double cohesion, double E, double nu, double d,
                                    std::array<double, 3> &where);
 
+/// The least bulk cohesion [Pa] with which the elastic field is inside the cone everywhere at d:
+/// max_x (sqrt(J2) + s I1) / k_per_cohesion, because k is linear in C. For a cohesive body that
+/// is elastic far out, the least cohesion with no first yield before d.
+double elastic_critical_cohesion(const SatelliteSystem &system, const DruckerPragerCone &cone,
+                                 double E, double nu, double d);
+
 /// The largest d in [d_min, d_max] at which the elastic field reaches the cone (bisection in
 /// t = d^-3 to a relative 1e-10 in d).
 ElasticFirstYield elastic_first_yield(const SatelliteSystem &system, const DruckerPragerCone &cone,

@@ -125,8 +125,11 @@ void AccuracyParameters::declare_parameters(dealii::ParameterHandler &prm) {
       "(docs/performance.md), tighten 'Orbit/Collapse tolerance' and raise 'Orbit/Compliance "
       "divergence factor' where their share of the tolerance requires it, overriding those four "
       "parameters, and report the choice. A shape file gets P2 (the degree the real-shape "
-      "error was measured with). d_onset converges more slowly than d_collapse "
-      "(docs/performance.md section 3). A tolerance the model cannot reach is an error.");
+      "error was measured with). The choice covers the 1 % plastic-volume onset of a body "
+      "that is elastic after the ramp, which converges faster than d_collapse "
+      "(docs/performance.md section 3c), but no cohesionless onset (section 3b); "
+      "summary.json says which (accuracy_target.onset_covered). A tolerance the model cannot "
+      "reach is an error.");
   prm.declare_entry(
       "Error estimate", "none", dealii::Patterns::Selection("none|two-mesh"),
       "How 'roche run' estimates the error of its distances (d_onset_error_RM, "

@@ -86,6 +86,10 @@ struct CriticalCohesionRow {
   CohesionBracket onset;     ///< FE onset: C_onset = upper_kPa
   double average_kPa = 0;    ///< Holsapple's volume-averaged C_crit(d) of the DEEVE
   double admissible_kPa = 0; ///< admissible-field bound, (5/2) average_kPa
+  /// The DEEVE's exact elastic field inside the cone (closed form, not used by the search):
+  /// the least C with no first yield of the elastic ellipsoid before d, and a second safe
+  /// bound on the collapse C_crit (docs/theory.md#d-yield-elastic).
+  double elastic_kPa = 0;
 };
 
 /// The rows at `distances` [primary radii] from the trials so far, with the analytic bounds

@@ -19,11 +19,21 @@ OnsetCriterion::OnsetCriterion(OnsetMeasure measure, double threshold, double va
     , value_after_ramp(value_after_ramp) {}
 
 OnsetMeasure parse_onset_measure(const std::string &name) {
-  for (const auto m : {OnsetMeasure::plastic_volume_growth, OnsetMeasure::yield_below_skin})
+  for (const auto m : {OnsetMeasure::plastic_volume_growth, OnsetMeasure::yield_below_skin,
+                       OnsetMeasure::automatic})
     if (name == to_string(m))
       return m;
   throw InputError("Orbit/Onset measure: '" + name +
-                   "' is not one of 'plastic volume growth', 'yield below skin'");
+                   "' is not one of 'plastic volume growth', 'yield below skin', 'auto'");
+}
+
+OnsetMeasure resolved_onset_measure(OnsetMeasure setting, double fp_after_ramp) {
+  if (setting != OnsetMeasure::automatic)
+    return setting;
+  // Elastic after the ramp: the plastic volume starts from zero and its growth converges
+  // (cohesive DEEVE, P1 and P2 within 0.03 %); with a plastic skin its growth counts the mesh,
+  // and the first yield below the skin is the measure left.
+  return fp_after_ramp > 0 ? OnsetMeasure::yield_below_skin : OnsetMeasure::plastic_volume_growth;
 }
 
 double OnsetCriterion::measure(const SolveResult &result) const {
@@ -37,6 +47,8 @@ double OnsetCriterion::measure(const SolveResult &result) const {
     return result.plastic_volume_fraction_below_skin > 0
                ? result.plastic_volume_fraction_below_skin
                : std::min(result.max_utilisation_below_skin - 1, 0.0);
+  case OnsetMeasure::automatic: // resolved before a criterion is made (resolved_onset_measure)
+    break;
   }
   return result.plastic_volume_fraction;
 }
@@ -91,6 +103,8 @@ std::string to_string(OnsetMeasure measure) {
     return "plastic volume growth";
   case OnsetMeasure::yield_below_skin:
     return "yield below skin";
+  case OnsetMeasure::automatic:
+    return "auto";
   }
   return "unknown onset measure";
 }

@@ -16,10 +16,15 @@ namespace roche::solver {
 enum class OnsetMeasure {
   plastic_volume_growth, ///< growth of the plastic volume fraction f_p above its value after the
                          ///< ramp (a cohesionless free surface is at yield from the start)
-  yield_below_skin       ///< first yield deeper than the onset skin below the surface
+  yield_below_skin,      ///< first yield deeper than the onset skin below the surface
                          ///< (docs/theory.md#d-yield); skin 0: classic first yield
+  automatic ///< chosen after the ramp: plastic volume growth for a body that is still elastic
+            ///< there (f_p = 0), yield below skin for one with a plastic skin
 };
 OnsetMeasure parse_onset_measure(const std::string &name);
+/// The measure a run uses: `setting` itself, or for `automatic` the one its state after the ramp
+/// calls for (docs/theory.md#d-onset, "Which measure").
+OnsetMeasure resolved_onset_measure(OnsetMeasure setting, double fp_after_ramp);
 
 /// Local failure onset: a converged state is past onset when its measure exceeds the value after
 /// the load ramp by more than the threshold. The excess is continuous in the orbital distance, so

@@ -31,10 +31,12 @@ void OrbitParameters::declare_parameters(dealii::ParameterHandler &prm) {
                     "that defines local failure onset d_onset [-] (a cohesionless free surface "
                     "is at yield from the start, so the first yielded point is no onset).");
   prm.declare_entry("Onset measure", "plastic volume growth",
-                    dealii::Patterns::Selection("plastic volume growth|yield below skin"),
+                    dealii::Patterns::Selection("plastic volume growth|yield below skin|auto"),
                     "What the headline d_onset is (docs/theory.md#d-onset): 'plastic volume "
-                    "growth' (f_p grows by the onset threshold over its value after the ramp) or "
-                    "'yield below skin' (first yield deeper than the onset skin depth, d_yield). "
+                    "growth' (f_p grows by the onset threshold over its value after the ramp), "
+                    "'yield below skin' (first yield deeper than the onset skin depth, d_yield), "
+                    "or 'auto': plastic volume growth if the body is still elastic after the "
+                    "ramp (a cohesive body), yield below skin if it has a plastic skin (C = 0). "
                     "d_yield is measured and reported either way.");
   prm.declare_entry("Onset skin depth (km)", "0", Double(0),
                     "Depth below the surface above which yield does not count for d_yield [km]. "

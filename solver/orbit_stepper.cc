@@ -41,10 +41,14 @@ double OrbitStepper::load_parameter(double distance) const {
 }
 
 OnsetCriterion OrbitStepper::onset_criterion(const StepperState &state) const {
-  if (parameters.onset_measure == OnsetMeasure::yield_below_skin)
+  if (headline_measure(state) == OnsetMeasure::yield_below_skin)
     return yield_criterion();
   return OnsetCriterion(OnsetMeasure::plastic_volume_growth, parameters.onset_threshold,
                         state.fp_after_ramp);
+}
+
+OnsetMeasure OrbitStepper::headline_measure(const StepperState &state) const {
+  return resolved_onset_measure(parameters.onset_measure, state.fp_after_ramp);
 }
 
 OnsetCriterion OrbitStepper::yield_criterion() const {
@@ -370,7 +374,7 @@ void OrbitStepper::record_yield(StepperState &state, double inner, double outer,
   state.yield_upper_bound = outer;
   state.yield_point = past.yield_point;
   state.yield_point_depth = past.yield_point_depth;
-  if (parameters.onset_measure == OnsetMeasure::yield_below_skin) {
+  if (headline_measure(state) == OnsetMeasure::yield_below_skin) {
     state.onset_distance = inner;
     state.onset_upper_bound = outer;
   }
@@ -381,7 +385,7 @@ bool OrbitStepper::settle_onset(StepperState &state, StepRecord &record, double 
   const OnsetCriterion yield = yield_criterion();
   const OnsetCriterion onset = onset_criterion(state);
   // With 'yield below skin' as the headline, onset is recorded with the yield crossing.
-  const bool separate_onset = parameters.onset_measure != OnsetMeasure::yield_below_skin;
+  const bool separate_onset = headline_measure(state) != OnsetMeasure::yield_below_skin;
   const bool yield_crossed = !state.yield_distance && yield.past_onset(record.result);
   const bool onset_crossed =
       separate_onset && !state.onset_distance && onset.past_onset(record.result);

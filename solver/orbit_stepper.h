@@ -151,6 +151,8 @@ private:
                              bool failure, const StepCallback &on_step);
   void stop(StepperState &state, const StopDecision &decision) const;
   OnsetCriterion onset_criterion(const StepperState &state) const;
+  /// The headline onset measure of this run (Orbit/Onset measure, `auto` resolved after the ramp).
+  OnsetMeasure headline_measure(const StepperState &state) const;
   OnsetCriterion yield_criterion() const;
   double load_parameter(double distance) const;
   double min_step() const { return parameters.minimum_step * primary_radius; }

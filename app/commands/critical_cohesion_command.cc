@@ -4,6 +4,7 @@
 // admissible-field bound C_adm(d) = (5/2) C_avg(d) (docs/theory.md#admissible-field-bound).
 // The search is in app/critical_cohesion_search.h, the child runs in app/cohesion_trials.h.
 #include "analytic/admissible_field_bound.h"
+#include "analytic/elastic_first_yield.h"
 #include "analytic/holsapple.h"
 #include "app/case_checks.h"
 #include "app/case_parameters.h"
@@ -78,17 +79,18 @@ CohesionSearchSettings parse_settings(const CommandContext &context, const CaseS
 void print_rows(const std::vector<CriticalCohesionRow> &rows,
                 const CohesionSearchSettings &settings) {
   std::cout << "\n   d [R1]   C_crit collapse [kPa] (bracket)      C_crit onset [kPa] (bracket)"
-               "      Holsapple  admissible [kPa]\n";
+               "      Holsapple  admissible  elastic [kPa]\n";
   for (const auto &r : rows) {
     char line[240];
-    std::snprintf(line, sizeof line,
-                  "  %7.4f   %8.3f [%8.3f, %8.3f]   %8.3f [%8.3f, %8.3f]   %8.3f  %8.3f  %s%s\n",
-                  r.distance_RM, r.collapse.upper_kPa, r.collapse.lower_kPa, r.collapse.upper_kPa,
-                  r.onset.upper_kPa, r.onset.lower_kPa, r.onset.upper_kPa, r.average_kPa,
-                  r.admissible_kPa, bracket_status(r.collapse, settings).c_str(),
-                  bracket_status(r.onset, settings) == "converged"
-                      ? ""
-                      : (", onset " + bracket_status(r.onset, settings)).c_str());
+    std::snprintf(
+        line, sizeof line,
+        "  %7.4f   %8.3f [%8.3f, %8.3f]   %8.3f [%8.3f, %8.3f]   %8.3f  %8.3f  %8.3f  %s%s\n",
+        r.distance_RM, r.collapse.upper_kPa, r.collapse.lower_kPa, r.collapse.upper_kPa,
+        r.onset.upper_kPa, r.onset.lower_kPa, r.onset.upper_kPa, r.average_kPa, r.admissible_kPa,
+        r.elastic_kPa, bracket_status(r.collapse, settings).c_str(),
+        bracket_status(r.onset, settings) == "converged"
+            ? ""
+            : (", onset " + bracket_status(r.onset, settings)).c_str());
     std::cout << line;
   }
 }
@@ -151,9 +153,14 @@ int CriticalCohesionCommand::run(const CommandContext &context) const {
   if (!trials.empty())
     std::cout << "critical-cohesion: reusing " << trials.size() << " finished trial runs in "
               << runner.trials_folder().string() << std::endl;
-  const auto rows = search_critical_cohesion(
+  auto rows = search_critical_cohesion(
       distances, average, admissible, settings, jobs, trials,
       [&](const std::vector<double> &C) { return runner.run(C); }, std::cout);
+  for (auto &r : rows)
+    r.elastic_kPa =
+        analytic::elastic_critical_cohesion(system.ellipsoid, cone, system.material.youngs_modulus,
+                                            system.material.poisson_ratio, r.distance_RM * R) /
+        1e3;
   print_rows(rows, settings);
   double wall = 0;
   for (const auto &t : trials)

@@ -1,6 +1,7 @@
 """The least bulk cohesion that survives each distance: the FE collapse and the FE onset (each
 with its bisection bracket), Holsapple's volume average and the admissible-field bound of the
-DEEVE (for a homogeneous ellipsoid the collapse lies between the two; docs/theory.md).
+DEEVE (for a homogeneous ellipsoid the collapse lies between the two; docs/theory.md), and the
+DEEVE's exact elastic first yield (the cohesion below which the elastic ellipsoid yields before d).
 
 usage: critical_cohesion.py CRITICAL_COHESION_CSV OUT_PNG BODY_NAME
 """
@@ -30,6 +31,9 @@ def main():
             label="Holsapple volume average (no equilibrium below)")
     ax.plot(d, column(rows, "C_crit_admissible_kPa"), "k--", marker="_", ms=10, lw=1.2,
             label="admissible-field bound (safe above)")
+    if rows and "C_crit_elastic_kPa" in rows[0]:
+        ax.plot(d, column(rows, "C_crit_elastic_kPa"), ":", color="C2", marker="_", ms=10, lw=1.4,
+                label="DEEVE elastic first yield (closed form; also safe above)")
     for key, label, marker, colour in (("collapse", "FE collapse", "s", "C0"),
                                        ("onset", "FE onset", "o", "C3")):
         upper = column(rows, f"C_crit_{key}_kPa")

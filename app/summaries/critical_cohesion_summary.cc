@@ -19,13 +19,13 @@ std::string critical_cohesion_csv(const std::vector<CriticalCohesionRow> &rows,
                                   const CohesionSearchSettings &settings) {
   std::ostringstream csv;
   csv << "d_RM,C_crit_collapse_kPa,C_crit_collapse_lower_kPa,C_crit_onset_kPa,"
-         "C_crit_onset_lower_kPa,C_crit_average_kPa,C_crit_admissible_kPa,collapse_status,"
-         "onset_status\n";
+         "C_crit_onset_lower_kPa,C_crit_average_kPa,C_crit_admissible_kPa,C_crit_elastic_kPa,"
+         "collapse_status,onset_status\n";
   for (const auto &r : rows)
     csv << r.distance_RM << "," << r.collapse.upper_kPa << "," << r.collapse.lower_kPa << ","
         << r.onset.upper_kPa << "," << r.onset.lower_kPa << "," << r.average_kPa << ","
-        << r.admissible_kPa << "," << bracket_status(r.collapse, settings) << ","
-        << bracket_status(r.onset, settings) << "\n";
+        << r.admissible_kPa << "," << r.elastic_kPa << "," << bracket_status(r.collapse, settings)
+        << "," << bracket_status(r.onset, settings) << "\n";
   return csv.str();
 }
 
@@ -51,6 +51,7 @@ Json critical_cohesion_summary(const CohesionSearchSettings &settings,
     row["onset"] = bracket_json(r.onset, settings);
     row["C_crit_average_kPa"] = r.average_kPa;
     row["C_crit_admissible_kPa"] = r.admissible_kPa;
+    row["C_crit_elastic_kPa"] = r.elastic_kPa;
     list.push_back(row);
   }
   auto sorted = trials;

@@ -134,7 +134,9 @@ Json run_summary(const RunRecord &r) {
       state.onset_distance
           ? Json(std::vector<double>{*state.onset_upper_bound / R, *state.onset_distance / R})
           : Json();
-  summary["onset_measure"] = solver::to_string(orbit.onset_measure);
+  summary["onset_measure"] =
+      solver::to_string(solver::resolved_onset_measure(orbit.onset_measure, state.fp_after_ramp));
+  summary["onset_measure_setting"] = solver::to_string(orbit.onset_measure);
   summary["onset_threshold"] = orbit.onset_threshold;
   summary["onset_skin_depth_km"] = orbit.onset_skin_depth;
   summary["d_yield_RM"] = optional_RM(state.yield_distance, R);
@@ -159,8 +161,9 @@ Json run_summary(const RunRecord &r) {
   for (const char *key : {"d_strip_RM", "d_disrupt_RM", "d_rrl_RM", "d_rrl_rotating_RM", "d_frl_RM",
                           "d_strip_full_RM"})
     summary[key] = r.limits->at(key);
-  // The limit-analysis bracket of the DEEVE (docs/theory.md#admissible-field-bound).
-  for (const char *key : {"d_bound_average_RM", "d_bound_admissible_RM"})
+  // The limit-analysis bracket of the DEEVE (docs/theory.md#admissible-field-bound) and the
+  // exact elastic first yield of the DEEVE (docs/theory.md#d-yield-elastic).
+  for (const char *key : {"d_bound_average_RM", "d_bound_admissible_RM", "d_yield_elastic_RM"})
     summary[key] = r.limits->contains(key) ? r.limits->at(key) : Json();
   summary["d_lift_RM"] = optional_RM(lift.distance, R);
   summary["d_lift_status"] = lift.explanation();
@@ -171,6 +174,21 @@ Json run_summary(const RunRecord &r) {
   summary["solver"] = solver_json(r);
   summary["mesh"] = mesh_json(r);
   summary["accuracy_target"] = accuracy_target_json(*r.resolution);
+  if (r.resolution->has_value()) {
+    // The model is fitted to the collapse. The 1 % plastic-volume onset of a body elastic after
+    // the ramp converges faster than the collapse on every mesh measured (docs/performance.md
+    // section 3c), so the choice covers it; no cohesionless onset converges (section 3b).
+    const bool covered = solver::resolved_onset_measure(orbit.onset_measure, state.fp_after_ramp) ==
+                             solver::OnsetMeasure::plastic_volume_growth &&
+                         state.fp_after_ramp == 0;
+    summary["accuracy_target"]["onset_covered"] = covered;
+    summary["accuracy_target"]["onset_note"] =
+        covered ? "the plastic-volume onset of a body elastic after the ramp converges faster "
+                  "than the collapse (docs/performance.md section 3c)"
+                : "not covered: with a plastic skin no onset measure converges with an order "
+                  "(docs/performance.md section 3b); d_onset_error_RM gives the bracket or the "
+                  "two-mesh estimate";
+  }
   summary["n_attempts"] = state.next_index;
   summary["wall_s"] = r.wall_seconds;
   return summary;

@@ -139,3 +139,16 @@ TEST(ElasticFirstYield, CohesionlessSurfaceIsAtYieldFarAway) {
   EXPECT_EQ(fy.search.outcome, DisruptionDistance::Outcome::fails_whole_range);
   EXPECT_FALSE(fy.search.distance);
 }
+
+TEST(ElasticFirstYield, CriticalCohesionInvertsTheDistance) {
+  // C_elastic(d_yield_elastic(C)) = C: k is linear in C, so the cohesion at which the field
+  // just fits the cone at d is the one whose first yield is at d.
+  const SatelliteSystem s;
+  const auto cone = outer_cone(35);
+  for (const double cohesion : {10e3, 40e3}) {
+    const auto fy = elastic_first_yield(s, cone, cohesion, E, nu, RM + s.a, 100 * RM);
+    ASSERT_TRUE(fy.search.distance);
+    EXPECT_NEAR(elastic_critical_cohesion(s, cone, E, nu, *fy.search.distance), cohesion,
+                1e-6 * cohesion);
+  }
+}

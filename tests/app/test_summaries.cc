@@ -203,12 +203,13 @@ TEST(CriticalCohesionSummary, RowsWithTheirBrackets) {
   b.onset = {2.0, 3.0, true, true};
   b.average_kPa = 1.2;
   b.admissible_kPa = 3;
+  b.elastic_kPa = 2.5;
   EXPECT_EQ(critical_cohesion_csv({a, b}, settings),
             "d_RM,C_crit_collapse_kPa,C_crit_collapse_lower_kPa,C_crit_onset_kPa,"
-            "C_crit_onset_lower_kPa,C_crit_average_kPa,C_crit_admissible_kPa,collapse_status,"
-            "onset_status\n"
-            "2.2,0.05,0,1.5,0.5,0,0,converged,estimated upper end\n"
-            "1.8,1.6,1.5,3,2,1.2,3,open,open\n");
+            "C_crit_onset_lower_kPa,C_crit_average_kPa,C_crit_admissible_kPa,C_crit_elastic_kPa,"
+            "collapse_status,onset_status\n"
+            "2.2,0.05,0,1.5,0.5,0,0,0,converged,estimated upper end\n"
+            "1.8,1.6,1.5,3,2,1.2,3,2.5,open,open\n");
   CohesionTrial t;
   t.cohesion_kPa = 1.6;
   t.end_RM = 1.8;
@@ -218,6 +219,7 @@ TEST(CriticalCohesionSummary, RowsWithTheirBrackets) {
   EXPECT_EQ(j.at("rows").at(1).at("collapse").at("bracket_kPa"), Json::parse("[1.5, 1.6]"));
   EXPECT_EQ(j.at("rows").at(0).at("onset").at("status"), "estimated upper end");
   EXPECT_EQ(j.at("rows").at(1).at("C_crit_admissible_kPa"), 3.0);
+  EXPECT_EQ(j.at("rows").at(1).at("C_crit_elastic_kPa"), 2.5);
   EXPECT_EQ(j.at("n_trials"), 1);
   EXPECT_EQ(j.at("n_children_started"), 1);
   EXPECT_EQ(j.at("trials_wall_s"), 12.0);

@@ -110,7 +110,7 @@ def critical_cohesion_deeve(roche, work):
         rows = list(reader)
     columns = ["d_RM", "C_crit_collapse_kPa", "C_crit_collapse_lower_kPa", "C_crit_onset_kPa",
                "C_crit_onset_lower_kPa", "C_crit_average_kPa", "C_crit_admissible_kPa",
-               "collapse_status", "onset_status"]
+               "C_crit_elastic_kPa", "collapse_status", "onset_status"]
     expect(reader.fieldnames == columns, f"CSV columns {reader.fieldnames}")
     expect(len(rows) == 1 and float(rows[0]["d_RM"]) == 1.8, "one row, at 1.8 R_M")
     r = {k: (v if k.endswith("status") else float(v)) for k, v in rows[0].items()}
@@ -126,6 +126,9 @@ def critical_cohesion_deeve(roche, work):
            f"FE collapse C_crit [{r['C_crit_collapse_lower_kPa']}, {r['C_crit_collapse_kPa']}] "
            f"inside [C_avg, C_adm] = [{r['C_crit_average_kPa']}, {r['C_crit_admissible_kPa']}]"
            " within 10 %")
+    # The elastic field is admissible as well: above its C the ellipsoid is safe.
+    expect(r["C_crit_collapse_lower_kPa"] <= r["C_crit_elastic_kPa"] * (1 + tol),
+           f"FE collapse C_crit below the elastic bound {r['C_crit_elastic_kPa']} within 10 %")
     expect(r["C_crit_onset_kPa"] >= r["C_crit_collapse_lower_kPa"],
            "onset needs at least the cohesion of collapse")
     summary = load(os.path.join(out, "critical-cohesion.json"))

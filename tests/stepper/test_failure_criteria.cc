@@ -136,6 +136,18 @@ TEST(StopDecision, DescriptionsAreTheSummaryTexts) {
   EXPECT_EQ(to_string(CollapseKind::compliance_divergence), "compliance divergence");
   EXPECT_EQ(to_string(StopReason::end_distance_reached), "end distance reached");
   EXPECT_EQ(to_string(OnsetMeasure::plastic_volume_growth), "plastic volume growth");
+  EXPECT_EQ(parse_onset_measure("auto"), OnsetMeasure::automatic);
+}
+
+TEST(FailureCriteria, AutomaticOnsetMeasureFollowsThePlasticSkin) {
+  // Elastic after the ramp (a cohesive body): the plastic volume grows from zero; with a
+  // plastic skin (f_p > 0 after the ramp) the first yield below the skin is the measure.
+  EXPECT_EQ(resolved_onset_measure(OnsetMeasure::automatic, 0.0),
+            OnsetMeasure::plastic_volume_growth);
+  EXPECT_EQ(resolved_onset_measure(OnsetMeasure::automatic, 0.035), OnsetMeasure::yield_below_skin);
+  for (const auto m : {OnsetMeasure::plastic_volume_growth, OnsetMeasure::yield_below_skin})
+    for (const double fp : {0.0, 0.035})
+      EXPECT_EQ(resolved_onset_measure(m, fp), m);
 }
 
 TEST(FailureCriteria, NonFiniteSolutionsDidNotConverge) {

@@ -168,6 +168,23 @@ TEST(OrbitStepper, YieldBelowSkinAsTheHeadlineOnset) {
   EXPECT_DOUBLE_EQ(*state.onset_upper_bound, *state.yield_upper_bound);
 }
 
+TEST(OrbitStepper, AutomaticOnsetWithAPlasticSkinIsTheYieldBelowIt) {
+  // The model body is plastic after the ramp (f_p = 0.05): 'auto' gives the same headline as
+  // 'yield below skin'.
+  auto run = [](OnsetMeasure measure) {
+    ModelProblem problem(2.2, 1.9, 2.4);
+    auto p = parameters();
+    p.onset_measure = measure;
+    OrbitStepper stepper(problem, p, R);
+    return stepper.run([](const StepRecord &, const StepperState &) {});
+  };
+  const auto automatic = run(OnsetMeasure::automatic);
+  const auto skin = run(OnsetMeasure::yield_below_skin);
+  ASSERT_TRUE(automatic.onset_distance && skin.onset_distance);
+  EXPECT_DOUBLE_EQ(*automatic.onset_distance, *skin.onset_distance);
+  EXPECT_DOUBLE_EQ(*automatic.onset_distance, *automatic.yield_distance);
+}
+
 TEST(OrbitStepper, YieldAlreadyAtTheStartIsReportedThere) {
   ModelProblem problem(2.2, 1.9, 3.0); // yields below the skin outside the start at 2.76
   OrbitStepper stepper(problem, parameters(), R);
