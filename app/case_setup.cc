@@ -13,6 +13,8 @@ CaseSetup parse_case_setup(dealii::ParameterHandler &prm,
   setup.system = load_case_system(prm, case_directory);
   check_orbit_outside_contact(prm, setup.system);
   setup.orbit.parse_parameters(prm);
+  // 'auto' onset: a cone without cohesion has a plastic skin whatever the mesh resolves of it.
+  setup.orbit.cohesionless = !(setup.system.material.cone().k > 0);
   setup.output.parse_parameters(prm);
   setup.mesh.parse_parameters(prm);
   setup.loads.parse_parameters(prm, case_directory);

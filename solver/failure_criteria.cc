@@ -27,13 +27,16 @@ OnsetMeasure parse_onset_measure(const std::string &name) {
                    "' is not one of 'plastic volume growth', 'yield below skin', 'auto'");
 }
 
-OnsetMeasure resolved_onset_measure(OnsetMeasure setting, double fp_after_ramp) {
+OnsetMeasure resolved_onset_measure(OnsetMeasure setting, bool cohesionless, double fp_after_ramp) {
   if (setting != OnsetMeasure::automatic)
     return setting;
   // Elastic after the ramp: the plastic volume starts from zero and its growth converges
-  // (cohesive DEEVE, P1 and P2 within 0.03 %); with a plastic skin its growth counts the mesh,
-  // and the first yield below the skin is the measure left.
-  return fp_after_ramp > 0 ? OnsetMeasure::yield_below_skin : OnsetMeasure::plastic_volume_growth;
+  // (cohesive DEEVE, P1 and P2 within 0.005 %); with a plastic skin its growth counts the mesh,
+  // and the first yield below the skin is the measure left. A cohesionless surface is at yield
+  // even where a coarse mesh has no quadrature point in its skin (the 4 km DEEVE: f_p = 0 after
+  // the ramp), so the cone decides first.
+  return cohesionless || fp_after_ramp > 0 ? OnsetMeasure::yield_below_skin
+                                           : OnsetMeasure::plastic_volume_growth;
 }
 
 double OnsetCriterion::measure(const SolveResult &result) const {

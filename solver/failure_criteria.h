@@ -22,9 +22,11 @@ enum class OnsetMeasure {
             ///< there (f_p = 0), yield below skin for one with a plastic skin
 };
 OnsetMeasure parse_onset_measure(const std::string &name);
-/// The measure a run uses: `setting` itself, or for `automatic` the one its state after the ramp
-/// calls for (docs/theory.md#d-onset, "Which measure").
-OnsetMeasure resolved_onset_measure(OnsetMeasure setting, double fp_after_ramp);
+/// The measure a run uses: `setting` itself, or for `automatic` yield below skin for a
+/// cohesionless cone (its surface is at yield physically, whatever the mesh shows after the
+/// ramp) or for a body with a plastic skin after the ramp, else plastic volume growth
+/// (docs/theory.md#which-onset).
+OnsetMeasure resolved_onset_measure(OnsetMeasure setting, bool cohesionless, double fp_after_ramp);
 
 /// Local failure onset: a converged state is past onset when its measure exceeds the value after
 /// the load ramp by more than the threshold. The excess is continuous in the orbital distance, so

@@ -18,6 +18,8 @@ struct OrbitParameters {
   /// What d_onset (the headline onset) is; d_yield is always measured as well.
   OnsetMeasure onset_measure = OnsetMeasure::plastic_volume_growth;
   double onset_skin_depth = 0; ///< [km]: yield shallower than this does not count for d_yield
+  /// The cone has no cohesion (k = 0): set by the case from its material, for 'auto'.
+  bool cohesionless = false;
   double target_plastic_growth = 0.05; ///< plastic volume fraction growth per step to aim at
   /// Incremental compliance / initial one that counts as collapse; 0: off (collapse is the loss
   /// of equilibrium, located with steps aimed at the compliance's pole).

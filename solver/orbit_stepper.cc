@@ -48,7 +48,8 @@ OnsetCriterion OrbitStepper::onset_criterion(const StepperState &state) const {
 }
 
 OnsetMeasure OrbitStepper::headline_measure(const StepperState &state) const {
-  return resolved_onset_measure(parameters.onset_measure, state.fp_after_ramp);
+  return resolved_onset_measure(parameters.onset_measure, parameters.cohesionless,
+                                state.fp_after_ramp);
 }
 
 OnsetCriterion OrbitStepper::yield_criterion() const {

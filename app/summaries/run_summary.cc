@@ -134,8 +134,8 @@ Json run_summary(const RunRecord &r) {
       state.onset_distance
           ? Json(std::vector<double>{*state.onset_upper_bound / R, *state.onset_distance / R})
           : Json();
-  summary["onset_measure"] =
-      solver::to_string(solver::resolved_onset_measure(orbit.onset_measure, state.fp_after_ramp));
+  summary["onset_measure"] = solver::to_string(
+      solver::resolved_onset_measure(orbit.onset_measure, orbit.cohesionless, state.fp_after_ramp));
   summary["onset_measure_setting"] = solver::to_string(orbit.onset_measure);
   summary["onset_threshold"] = orbit.onset_threshold;
   summary["onset_skin_depth_km"] = orbit.onset_skin_depth;
@@ -178,7 +178,8 @@ Json run_summary(const RunRecord &r) {
     // The model is fitted to the collapse. The 1 % plastic-volume onset of a body elastic after
     // the ramp converges faster than the collapse on every mesh measured (docs/performance.md
     // section 3c), so the choice covers it; no cohesionless onset converges (section 3b).
-    const bool covered = solver::resolved_onset_measure(orbit.onset_measure, state.fp_after_ramp) ==
+    const bool covered = solver::resolved_onset_measure(orbit.onset_measure, orbit.cohesionless,
+                                                        state.fp_after_ramp) ==
                              solver::OnsetMeasure::plastic_volume_growth &&
                          state.fp_after_ramp == 0;
     summary["accuracy_target"]["onset_covered"] = covered;

@@ -155,7 +155,14 @@ def run(ctx, shared=None):
              "located to the bracket " f"{TOLERANCE_RM:g} R_M (midpoint shown), one process, "
              "CG + GAMG, runs stopped before collapse (`bench/study/onset_convergence.py`). The "
              "body is elastic at the start for these cohesions, so the first yield is where "
-             "the elastic solution's largest utilisation reaches 1.", ""]
+             "the elastic solution's largest utilisation reaches 1. Series: `real` the shape "
+             "model (cases/phobos), `deeve` its ellipsoid (cases/phobos-ellipsoid), `p1`/`p2` "
+             "the element degree, `quadrupole` the quadrupole tide (the load of the closed "
+             "form), `skin1.5` first yield deeper than 1.5 km, `fp` the 1 % plastic-volume "
+             "onset instead of the first yield (`Orbit/Onset measure = plastic volume growth`; "
+             "no point shown), `tight` located to "
+             f"{TIGHT_TOLERANCE_RM:g} R_M. Two-mesh errors as `roche run` makes them: the "
+             "bracket half-width plus |d_h - d_H| / (sqrt(2) - 1).", ""]
     # Cheap configurations first, so that an interrupted study has every series' coarse end.
     order = sorted(((h < 1.2, c, s, h) for c in COHESIONS_KPA for s, hs in sizes.items()
                     for h in hs if (s, c, h) not in SKIPPED), key=lambda t: (t[0], -t[1], -t[3]))
@@ -175,7 +182,8 @@ def run(ctx, shared=None):
                 r = dict(results[s]).get(h)
                 d = located(r) if r else None
                 if d is None:
-                    row.append("" if r is None else r.get("status", ""))
+                    row.append("" if r is None or r.get("status") == "not run"
+                               else r.get("status", ""))
                     continue
                 p = (r.get("yield_point") or {}) if not volume_measure(s) else {}
                 where = (f" ({p.get('latitude_deg', 0):.0f}°, {p.get('longitude_deg', 0):.0f}°, "
@@ -210,7 +218,10 @@ def run(ctx, shared=None):
             if len(pts) >= 2:
                 (hc, fc), (hf, ff) = pts[-2], pts[-1]
                 # The order roche run's two-mesh estimate assumes for d_yield (error_estimate.h).
-                err = two_mesh_error(ff, fc, hc / hf, 1)
+                fine_r = dict(rs)[hf]
+                key = ("d_onset_bracket_RM" if volume_measure(s) else "d_yield_bracket_RM")
+                half = 0.5 * abs(fine_r[key][0] - fine_r[key][1])
+                err = half + two_mesh_error(ff, fc, hc / hf, 1)
                 lines.append(f"* {s}: finest two ({hc:g}, {hf:g} km) differ by "
                              f"{100 * abs(ff - fc) / ff:.3f} %; two-mesh error of the {hf:g} km "
                              f"value ±{err:.5f} R_M.")
