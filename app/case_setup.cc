@@ -3,6 +3,9 @@
 #include "app/case_checks.h"
 #include "app/case_parameters.h"
 #include "app/parameter_file.h"
+#include "base/errors.h"
+
+#include <deal.II/base/exceptions.h>
 
 namespace roche::app {
 
@@ -10,15 +13,22 @@ CaseSetup parse_case_setup(dealii::ParameterHandler &prm,
                            const std::filesystem::path &case_directory) {
   CaseSetup setup;
   setup.case_directory = case_directory;
-  setup.system = load_case_system(prm, case_directory);
-  check_orbit_outside_contact(prm, setup.system);
-  setup.orbit.parse_parameters(prm);
-  setup.output.parse_parameters(prm);
-  setup.mesh.parse_parameters(prm);
-  setup.loads.parse_parameters(prm, case_directory);
-  setup.solver.parse_parameters(prm);
-  setup.accuracy.parse_parameters(prm);
-  setup.dem.parse_parameters(prm);
+  try {
+    setup.system = load_case_system(prm, case_directory);
+    check_orbit_outside_contact(prm, setup.system);
+    setup.orbit.parse_parameters(prm);
+    setup.output.parse_parameters(prm);
+    setup.mesh.parse_parameters(prm);
+    setup.loads.parse_parameters(prm, case_directory);
+    setup.solver.parse_parameters(prm);
+    setup.accuracy.parse_parameters(prm);
+    setup.dem.parse_parameters(prm);
+  } catch (const dealii::ExceptionBase &error) {
+    // deal.II does not match a value holding '{' against its pattern when it reads a file, so
+    // `set Density (kg m-3) = 186{C1` reached get_double() and ended as an internal error
+    // (exit 3). Found by fuzzing (docs/developing.md#fuzzing): it is bad input.
+    throw InputError(one_line_message(error));
+  }
   return setup;
 }
 

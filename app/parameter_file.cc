@@ -2,6 +2,7 @@
 
 #include "app/json.h"
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
@@ -33,7 +34,23 @@ std::string one_line_message(const std::exception &error) {
     text.pop_back();
   while (!text.empty() && text.front() == ' ')
     text.erase(text.begin());
-  return text;
+  // deal.II quotes the offending line or value in <...>: a long one is cut and control bytes
+  // written as \xNN, so the message stays one short printable line (found by fuzzing,
+  // docs/developing.md#fuzzing).
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t open = text.find('<', i);
+    const std::size_t close = open == std::string::npos ? open : text.find('>', open + 1);
+    if (close == std::string::npos) {
+      out += printable(std::string_view(text).substr(i), text.size());
+      break;
+    }
+    out += printable(std::string_view(text).substr(i, open + 1 - i), text.size());
+    out += printable(std::string_view(text).substr(open + 1, close - open - 1), 100);
+    out += '>';
+    i = close + 1;
+  }
+  return out;
 }
 
 namespace {
@@ -95,7 +112,8 @@ void read_parameter_file(dealii::ParameterHandler &prm, const std::filesystem::p
       for (int n = 1; std::getline(in, line); ++n)
         if (n == std::stoi(m[1].str())) {
           const auto b = line.find_first_not_of(" \t");
-          message += " The line: '" + (b == std::string::npos ? line : line.substr(b)) +
+          message += " The line: '" +
+                     printable(b == std::string::npos ? line : line.substr(b), 100) +
                      "' (expected: set <parameter> = <value>)";
           break;
         }
@@ -109,7 +127,7 @@ void read_parameter_file(dealii::ParameterHandler &prm, const std::filesystem::p
 void apply_override(dealii::ParameterHandler &prm, const std::string &assignment,
                     const std::string &source) {
   const std::string label =
-      (source.empty() ? std::string("--set") : source) + " '" + assignment + "'";
+      (source.empty() ? std::string("--set") : source) + " '" + printable(assignment, 200) + "'";
   const auto equals = assignment.find('=');
   if (equals == std::string::npos)
     throw InputError(label + ": expected \"Section/Parameter=value\"");
@@ -131,7 +149,8 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
   try {
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       if (!prm.subsection_path_exists({parts[i]}))
-        throw InputError(label + ": there is no section '" + path.substr(0, path.rfind('/')) + "'");
+        throw InputError(label + ": there is no section '" +
+                         printable(path.substr(0, path.rfind('/')), 100) + "'");
       prm.enter_subsection(parts[i]);
       ++entered;
     }
@@ -151,13 +170,41 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
 
 namespace {
 
+/// `text` with every byte that is not part of a well-formed UTF-8 sequence replaced by '?'.
+std::string valid_utf8(std::string text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = byte(i);
+    std::size_t n = c < 0x80           ? 1
+                    : (c >> 5) == 0x6  ? 2
+                    : (c >> 4) == 0xe  ? 3
+                    : (c >> 3) == 0x1e ? 4
+                                       : 0;
+    bool ok = n > 0 && i + n <= text.size() && !(n == 2 && c < 0xc2);
+    for (std::size_t k = 1; ok && k < n; ++k)
+      ok = (byte(i + k) & 0xc0) == 0x80;
+    if (ok && n == 3)
+      ok = !(c == 0xe0 && byte(i + 1) < 0xa0) && !(c == 0xed && byte(i + 1) >= 0xa0);
+    if (ok && n == 4)
+      ok = !(c == 0xf0 && byte(i + 1) < 0x90) && !(c == 0xf4 && byte(i + 1) >= 0x90) && c <= 0xf4;
+    if (!ok) {
+      text[i] = '?';
+      n = 1;
+    }
+    i += n;
+  }
+  return text;
+}
+
 /// The declared parameters as deal.II writes them in JSON (name -> value, default_value,
-/// documentation, pattern_description), in declaration order.
+/// documentation, pattern_description), in declaration order. deal.II copies the values as
+/// they are: a value with bytes that are not UTF-8 made the JSON parser throw (an "internal
+/// error" instead of the message; found by fuzzing, docs/developing.md#fuzzing).
 Json parameter_tree(const dealii::ParameterHandler &prm) {
   std::stringstream json;
   prm.print_parameters(json, dealii::ParameterHandler::JSON |
                                  dealii::ParameterHandler::KeepDeclarationOrder);
-  return Json::parse(json.str());
+  return Json::parse(valid_utf8(json.str()));
 }
 
 bool is_entry(const Json &node) {
@@ -275,7 +322,10 @@ void print_parameter_listing(const dealii::ParameterHandler &prm, std::ostream &
 std::string locate_parameter_error(const dealii::ParameterHandler &prm,
                                    const std::filesystem::path &file,
                                    const std::vector<std::string> &overrides,
-                                   const std::string &message) {
+                                   const std::string &message_text) {
+  // Values the sections quote come from the file: one short printable line (found by fuzzing).
+  constexpr std::size_t max_length = 500;
+  const std::string message = printable(message_text, max_length);
   std::vector<std::string> names;
   collect_names(parameter_tree(prm), "", names);
   std::string best;
@@ -294,11 +344,11 @@ std::string locate_parameter_error(const dealii::ParameterHandler &prm,
     for (std::string part; std::getline(ss, part, '/');)
       path += (path.empty() ? "" : "/") + trim(part);
     if (path == best)
-      return "--set '" + *it + "': " + message;
+      return printable("--set '" + printable(*it, 200) + "': " + message, max_length);
   }
   if (const int line = parameter_line(file, best))
-    return file.string() + ":" + std::to_string(line) + ": " + message;
-  return file.string() + ": " + message + " (the default value)";
+    return printable(file.string() + ":" + std::to_string(line) + ": " + message, max_length);
+  return printable(file.string() + ": " + message + " (the default value)", max_length);
 }
 
 } // namespace roche::app

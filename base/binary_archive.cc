@@ -1,6 +1,7 @@
 #include "base/binary_archive.h"
 
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <zlib.h>
 
@@ -167,7 +168,7 @@ ArchiveReader::ArchiveReader(std::string bytes, std::string source, const std::s
   header_.run_id = c.string();
   header_.input_key = c.string();
   if (header_.kind != kind)
-    throw InputError(source_ + " holds a " + header_.kind + ", not a " + kind);
+    throw InputError(source_ + " holds a " + printable(header_.kind) + ", not a " + kind);
   if (header_.kind_version != kind_version)
     throw InputError(source_ + " is a " + kind + " of layout version " +
                      std::to_string(header_.kind_version) + "; this Roche reads version " +
@@ -180,11 +181,11 @@ ArchiveReader::ArchiveReader(std::string bytes, std::string source, const std::s
     section.count = c.get<std::uint64_t>();
     const std::size_t size = element_size(section.code & ~archive_detail::array_flag);
     if (size == 0 || section.count > (length - (c.position() - prefix_size)) / size)
-      malformed("section '" + name + "' runs past the end");
+      malformed("section '" + printable(name) + "' runs past the end");
     section.offset = c.position();
     c.take(section.count * size);
-    if (!sections_.emplace(std::move(name), section).second)
-      malformed("a section appears twice");
+    if (!sections_.emplace(name, section).second)
+      malformed("section '" + printable(name) + "' appears twice");
   }
   if (!c.at_end())
     malformed("bytes after the last section");

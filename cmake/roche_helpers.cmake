@@ -12,7 +12,15 @@ if(NOT TARGET roche_dealii)
   list(FILTER _roche_dealii_flags EXCLUDE REGEX "^-g$|^-ffile-prefix-map|^-pedantic$|^-O2$")
   # -Wmissing-braces (in deal.II's set) flags every brace-elided std::array initialiser, which
   # C++14 made valid; it buried real warnings under ~300 false ones.
-  target_compile_options(roche_dealii INTERFACE ${_roche_dealii_flags} -O2 -Wno-missing-braces)
+  # ROCHE_OPTIMISATION: -O2, but -O1 in the sanitized build (scripts/test-sanitized).
+  set(ROCHE_OPTIMISATION -O2 CACHE STRING "Optimisation of the targets that use deal.II")
+  target_compile_options(roche_dealii INTERFACE ${_roche_dealii_flags} ${ROCHE_OPTIMISATION}
+                                                -Wno-missing-braces)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # deal.II's flags are GCC's; clang (the sanitized build) knows some of them under no name.
+    target_compile_options(roche_dealii INTERFACE -Wno-unknown-warning-option
+                                                  -Wno-ignored-optimization-argument)
+  endif()
   target_compile_definitions(roche_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS}
                                                     ${DEAL_II_USER_DEFINITIONS_RELEASE})
   separate_arguments(_roche_dealii_link UNIX_COMMAND "${DEAL_II_LINKER_FLAGS}")

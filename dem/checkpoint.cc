@@ -2,6 +2,7 @@
 
 #include "base/binary_archive.h"
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <map>
 #include <sstream>
@@ -326,8 +327,9 @@ std::string key_mismatch(const std::string &in_checkpoint, const std::string &he
     ++k;
   if (k == a.size() && k == b.size())
     return "the keys differ in spacing only";
-  const std::string there = k < a.size() ? a[k] : "(nothing)";
-  const std::string now = k < b.size() ? b[k] : "(nothing)";
+  // The checkpoint's text is the file's: fit for a one-line message.
+  const std::string there = k < a.size() ? printable(a[k], 200) : "(nothing)";
+  const std::string now = k < b.size() ? printable(b[k], 200) : "(nothing)";
   return there + " in the checkpoint, " + now + " here";
 }
 

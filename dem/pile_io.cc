@@ -93,6 +93,11 @@ RubblePile read_pile(const std::filesystem::path &file, std::string *key) {
   in >> c.central_pressure >> c.reference_force >> c.normal_stiffness >> c.contact_duration >>
       c.time_step;
   in >> n;
+  if (in && !(pile.minimum_radius > 0 && pile.particle_density > 0 && c.normal_stiffness > 0 &&
+              c.time_step > 0))
+    throw InputError("DEM: the pile file " + file.string() +
+                     " is malformed: its minimum radius, particle density, stiffness and time "
+                     "step must be positive");
   auto &p = pile.particles;
   for (std::size_t i = 0; i < n && in; ++i) {
     Vec3 x, v, w;
@@ -100,6 +105,15 @@ RubblePile read_pile(const std::filesystem::path &file, std::string *key) {
     int alive;
     in >> x[0] >> x[1] >> x[2] >> v[0] >> v[1] >> v[2] >> w[0] >> w[1] >> w[2] >> r >> m >> I >>
         alive;
+    if (!in)
+      break;
+    // A pile whose key matches is used as it is: a particle without size or mass would divide
+    // by zero in the contact law (found by fuzzing, docs/developing.md#fuzzing).
+    if (!(r > 0) || !(m > 0) || !(I > 0) || (alive != 0 && alive != 1))
+      throw InputError("DEM: the pile file " + file.string() + " is malformed: particle " +
+                       std::to_string(i + 1) + " has radius " + std::to_string(r) + ", mass " +
+                       std::to_string(m) + ", inertia " + std::to_string(I) + ", alive " +
+                       std::to_string(alive));
     p.add(x, v, r, m);
     p.w.back() = w;
     p.inertia.back() = I;

@@ -7,6 +7,7 @@
 #include "mesh/mesh_quality.h"
 #include "mesh/mesh_worker.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -167,6 +168,17 @@ TetMesh mesh_from(const ArchiveReader &r) {
     for (unsigned k : cell)
       if (k >= nv)
         r.malformed("a cell names a vertex that does not exist");
+  // The boundary and the coordinates too (a boundary face out of range was read past the end
+  // of the vertices: found by fuzzing, docs/developing.md#fuzzing).
+  for (const auto &face : mesh.boundary_faces)
+    for (unsigned k : face)
+      if (k >= nv)
+        r.malformed("a boundary face names a vertex that does not exist");
+  for (const auto &x : mesh.vertices)
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      r.malformed("a vertex has a non-finite coordinate");
+  if (!std::isfinite(mesh.density_scale) || !(mesh.density_scale > 0))
+    r.malformed("the density scale is not a positive number");
   return mesh;
 }
 

@@ -141,6 +141,15 @@ private:
   const std::string &name_;
 };
 
+/// A number read from the file, for a message: whole numbers as integers, anything else as %g.
+std::string number_text(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e18)
+    return std::to_string(static_cast<long long>(v));
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 } // namespace
 
 RawSurface parse_ply(const std::string &contents, const std::string &name) {
@@ -172,7 +181,7 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
     if (keyword == "format") {
       words >> format;
       if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        bad("unknown PLY format '" + format + "'");
+        bad("unknown PLY format '" + printable(format) + "'");
     } else if (keyword == "element") {
       Element e;
       long long count = -1;
@@ -192,11 +201,12 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
         words >> count_type >> item_type >> p.name;
         p.is_list = true;
         if (!type_from_name(count_type, p.count_type) || !type_from_name(item_type, p.type))
-          bad("unknown PLY list types '" + count_type + " " + item_type + "'");
+          bad("unknown PLY list types '" + printable(count_type) + " " + printable(item_type) +
+              "'");
       } else {
         words >> p.name;
         if (!type_from_name(type, p.type))
-          bad("unknown PLY property type '" + type + "'");
+          bad("unknown PLY property type '" + printable(type) + "'");
       }
       elements.back().properties.push_back(p);
     }
@@ -253,9 +263,9 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
       throw InputError(where() + ": " + std::to_string(indices.size()) +
                        " vertices (needs at least 3)");
     for (double v : indices)
-      if (v < 0 || v >= static_cast<double>(n_vertices) || v != std::floor(v))
-        throw InputError(where() + ": vertex index " + std::to_string(static_cast<long long>(v)) +
-                         " out of range (0.." + std::to_string(n_vertices - 1) + ")");
+      if (!(v >= 0 && v < static_cast<double>(n_vertices)) || v != std::floor(v))
+        throw InputError(where() + ": vertex index " + number_text(v) + " out of range (0.." +
+                         std::to_string(n_vertices - 1) + ")");
     for (std::size_t k = 1; k + 1 < indices.size(); ++k) {
       surface.triangles.push_back({static_cast<std::size_t>(indices[0]),
                                    static_cast<std::size_t>(indices[k]),
@@ -274,9 +284,9 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
       for (std::size_t item = 0; item < elements[e].count; ++item) {
         do {
           if (!scanner.next_line())
-            throw InputError(name + ": truncated PLY: element '" + elements[e].name + "' " +
-                             std::to_string(item + 1) + " of " + std::to_string(elements[e].count) +
-                             " missing");
+            throw InputError(name + ": truncated PLY: element '" + printable(elements[e].name) +
+                             "' " + std::to_string(item + 1) + " of " +
+                             std::to_string(elements[e].count) + " missing");
         } while (scanner.at_line_end());
         const std::size_t line = scanner.line_number() + line_offset;
         std::vector<double> list;
@@ -287,18 +297,21 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
             const std::string_view t = scanner.token();
             if (t.empty())
               throw InputError(name + ":" + std::to_string(line) + ": truncated line (missing '" +
-                               prop.name + "')");
+                               printable(prop.name) + "')");
             double v;
             const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
             if (error != std::errc() || end != t.data() + t.size())
-              throw InputError(name + ":" + std::to_string(line) + ": cannot read '" + prop.name +
-                               "' from '" + std::string(t) + "'");
+              throw InputError(name + ":" + std::to_string(line) + ": cannot read '" +
+                               printable(prop.name) + "' from '" + printable(t) + "'");
             return v;
           };
           if (prop.is_list) {
             const double n = number();
-            if (n < 0 || n != std::floor(n))
-              throw InputError(name + ":" + std::to_string(line) + ": bad list length");
+            // A list cannot hold more numbers than the file has bytes (and a length beyond
+            // the range of long would not convert).
+            if (!(n >= 0 && n <= static_cast<double>(data.size())) || n != std::floor(n))
+              throw InputError(name + ":" + std::to_string(line) + ": bad list length " +
+                               number_text(n));
             list.clear();
             for (long i = 0; i < static_cast<long>(n); ++i)
               list.push_back(number());
@@ -306,8 +319,8 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
             const double v = number();
             if (static_cast<int>(e) == vertex_element) {
               if (!std::isfinite(v))
-                throw InputError(name + ":" + std::to_string(line) + ": non-finite " + prop.name +
-                                 " coordinate");
+                throw InputError(name + ":" + std::to_string(line) + ": non-finite " +
+                                 printable(prop.name) + " coordinate");
               if (static_cast<int>(k) == ix)
                 p[0] = v;
               if (static_cast<int>(k) == iy)
@@ -327,14 +340,21 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
     BinaryCursor cursor(contents, data_start, format == "binary_big_endian", name);
     std::vector<double> list;
     for (std::size_t e = 0; e < elements.size(); ++e) {
+      // An element without properties takes no bytes, however many items it declares (a
+      // count of 10^18 used to loop for ever).
+      if (elements[e].properties.empty())
+        continue;
       for (std::size_t item = 0; item < elements[e].count; ++item) {
-        const std::string where = "element '" + elements[e].name + "' " + std::to_string(item + 1) +
-                                  " of " + std::to_string(elements[e].count);
+        const std::string where = "element '" + printable(elements[e].name) + "' " +
+                                  std::to_string(item + 1) + " of " +
+                                  std::to_string(elements[e].count);
         Vec3 p;
         for (std::size_t k = 0; k < elements[e].properties.size(); ++k) {
           const Property &prop = elements[e].properties[k];
           if (prop.is_list) {
             const double n = cursor.read(prop.count_type, where);
+            if (!(n >= 0 && n <= static_cast<double>(contents.size())) || n != std::floor(n))
+              throw InputError(name + ": " + where + ": bad list length " + number_text(n));
             list.clear();
             for (long i = 0; i < static_cast<long>(n); ++i)
               list.push_back(cursor.read(prop.type, where));
@@ -345,7 +365,7 @@ RawSurface parse_ply(const std::string &contents, const std::string &name) {
             if (static_cast<int>(e) == vertex_element) {
               if (!std::isfinite(v))
                 throw InputError(name + ": vertex " + std::to_string(item) + ": non-finite " +
-                                 prop.name + " coordinate");
+                                 printable(prop.name) + " coordinate");
               if (static_cast<int>(k) == ix)
                 p[0] = v;
               if (static_cast<int>(k) == iy)

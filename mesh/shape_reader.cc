@@ -1,5 +1,6 @@
 #include "mesh/shape_reader.h"
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <zlib.h>
 
@@ -58,7 +59,7 @@ std::string inflate_gzip(const std::string &compressed, const std::string &name)
 } // namespace
 
 std::string read_file_contents(const std::filesystem::path &file) {
-  const std::string name = file.string();
+  const std::string name = printable(file.string(), 300); // for messages
   std::error_code error;
   if (!std::filesystem::exists(file, error))
     throw InputError(name + ": no such file");
@@ -108,7 +109,7 @@ std::string shape_format_from_name(const std::filesystem::path &file) {
 RawSurface read_shape_file(const std::filesystem::path &file) {
   const std::string contents = read_file_contents(file);
   const std::string format = shape_format_from_name(file);
-  const std::string name = file.string();
+  const std::string name = printable(file.string(), 300); // for messages
   if (format == "obj")
     return parse_obj(contents, name);
   if (format == "stl")

@@ -101,7 +101,7 @@ RawSurface parse_ascii_stl(const std::string &contents, const std::string &name)
       ended = true;
       break;
     } else {
-      scanner.fail("unexpected '" + std::string(keyword) + "' in ASCII STL");
+      scanner.fail("unexpected '" + printable(keyword) + "' in ASCII STL");
     }
   }
   if (in_facet)

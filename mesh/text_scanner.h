@@ -1,6 +1,7 @@
 #pragma once
 // Internal: a fast line/token scanner for the text shape readers (std::from_chars, no locale).
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <charconv>
 #include <cmath>
@@ -66,7 +67,7 @@ public:
         if (error2 == std::errc() && end2 == t.data() + t.size())
           return check_finite(value, what, t);
       }
-      fail(std::string("cannot read ") + what + " from '" + std::string(t) + "'");
+      fail(std::string("cannot read ") + what + " from '" + printable(t) + "'");
     }
     return check_finite(value, what, t);
   }
@@ -77,7 +78,7 @@ public:
     const char *begin = t.data() + (t.size() > 1 && t[0] == '+' ? 1 : 0);
     const auto [end, error] = std::from_chars(begin, t.data() + t.size(), value);
     if (t.empty() || error != std::errc() || end != t.data() + t.size())
-      fail(std::string("cannot read ") + what + " from '" + std::string(t) + "'");
+      fail(std::string("cannot read ") + what + " from '" + printable(t) + "'");
     return value;
   }
 
@@ -95,7 +96,7 @@ private:
   }
   double check_finite(double value, const char *what, std::string_view t) const {
     if (!std::isfinite(value))
-      fail(std::string("non-finite ") + what + " '" + std::string(t) + "'");
+      fail(std::string("non-finite ") + what + " '" + printable(t) + "'");
     return value;
   }
 

@@ -18,12 +18,12 @@ void check_indices(RawSurface &surface, const std::vector<std::array<long, 3>> &
   for (std::size_t f = 0; f < faces.size(); ++f) {
     std::array<std::size_t, 3> t;
     for (int k = 0; k < 3; ++k) {
-      const long i = faces[f][k] - base;
-      if (i < 0 || i >= n)
+      // Compared before subtracting: base - LONG_MIN would overflow.
+      if (faces[f][k] < base || faces[f][k] - base >= n)
         throw InputError(name + ":" + std::to_string(lines[f]) + ": vertex index " +
                          std::to_string(faces[f][k]) + " out of range (" + std::to_string(base) +
                          ".." + std::to_string(n - 1 + base) + ")");
-      t[k] = static_cast<std::size_t>(i);
+      t[k] = static_cast<std::size_t>(faces[f][k] - base);
     }
     surface.triangles.push_back(t);
     surface.triangle_face.push_back(f + 1);
@@ -79,7 +79,7 @@ RawSurface parse_vertex_facet_table(const std::string &contents, const std::stri
         faces.push_back(f);
         lines.push_back(scanner.line_number());
       } else {
-        scanner.fail("expected a 'v' or 'f' line, found '" + keyword + "'");
+        scanner.fail("expected a 'v' or 'f' line, found '" + printable(keyword) + "'");
       }
       keyword.clear();
     } while (scanner.next_line());
@@ -123,9 +123,9 @@ RawSurface parse_vertex_facet_table(const std::string &contents, const std::stri
       double v = 0;
       const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
       if (error != std::errc() || end != t.data() + t.size())
-        scanner.fail("cannot read coordinate from '" + std::string(t) + "'");
+        scanner.fail("cannot read coordinate from '" + printable(t) + "'");
       if (!std::isfinite(v))
-        scanner.fail("non-finite coordinate '" + std::string(t) + "'");
+        scanner.fail("non-finite coordinate '" + printable(t) + "'");
       p[k] = v;
     }
     surface.vertices.push_back(p);

@@ -11,6 +11,7 @@
 
 #include "base/binary_archive.h"
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <array>
 
@@ -45,7 +46,7 @@ ArchiveReader open_checked(const std::filesystem::path &source, const Checkpoint
   if (r.header().run_id != expected.run_id)
     throw InputError("--resume: " + source.string() +
                      " belongs to another run than the stepper checkpoint (run " +
-                     r.header().run_id + ", not " + expected.run_id + ")");
+                     printable(r.header().run_id) + ", not " + printable(expected.run_id) + ")");
   if (r.get<std::uint64_t>("sequence") != expected.sequence)
     throw InputError("--resume: " + source.string() + " was written at attempt " +
                      std::to_string(r.get<std::uint64_t>("sequence")) +
