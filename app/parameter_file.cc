@@ -172,26 +172,11 @@ namespace {
 
 /// `text` with every byte that is not part of a well-formed UTF-8 sequence replaced by '?'.
 std::string valid_utf8(std::string text) {
-  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   for (std::size_t i = 0; i < text.size();) {
-    const unsigned char c = byte(i);
-    std::size_t n = c < 0x80           ? 1
-                    : (c >> 5) == 0x6  ? 2
-                    : (c >> 4) == 0xe  ? 3
-                    : (c >> 3) == 0x1e ? 4
-                                       : 0;
-    bool ok = n > 0 && i + n <= text.size() && !(n == 2 && c < 0xc2);
-    for (std::size_t k = 1; ok && k < n; ++k)
-      ok = (byte(i + k) & 0xc0) == 0x80;
-    if (ok && n == 3)
-      ok = !(c == 0xe0 && byte(i + 1) < 0xa0) && !(c == 0xed && byte(i + 1) >= 0xa0);
-    if (ok && n == 4)
-      ok = !(c == 0xf0 && byte(i + 1) < 0x90) && !(c == 0xf4 && byte(i + 1) >= 0x90) && c <= 0xf4;
-    if (!ok) {
+    const std::size_t n = utf8_sequence_length(text, i);
+    if (n == 0)
       text[i] = '?';
-      n = 1;
-    }
-    i += n;
+    i += n == 0 ? 1 : n;
   }
   return text;
 }

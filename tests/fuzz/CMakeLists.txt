@@ -7,6 +7,10 @@
 set(ROCHE_FUZZ_ENGINE "mutation" CACHE STRING "Fuzzing engine of the fuzz targets: mutation or libfuzzer")
 set_property(CACHE ROCHE_FUZZ_ENGINE PROPERTY STRINGS mutation libfuzzer)
 set(ROCHE_FUZZ_SECONDS 15 CACHE STRING "Time budget of each fuzz test [s]")
+# The sanitized build of scripts/test-sanitized compiles no FE solver (its cost): the checkpoint
+# target then takes the stepper file's reader as a source and leaves the FE load-path files'
+# check to the normal build.
+option(ROCHE_FUZZ_WITHOUT_SOLVER "Fuzz the checkpoints without linking roche_solver" OFF)
 
 add_library(roche_fuzz_oracle STATIC fuzz_oracle.cc shape_oracle.cc)
 target_link_libraries(roche_fuzz_oracle PUBLIC roche_mesh)
@@ -21,11 +25,12 @@ target_link_libraries(roche_fuzz_engine PUBLIC roche_base)
 set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# roche_add_fuzz_target(<name> LIBS <libraries...>): fuzz_<name> from fuzz_<name>.cc, and the
+# roche_add_fuzz_target(<name> [SOURCES <more sources...>] LIBS <libraries...>): fuzz_<name>
+# from fuzz_<name>.cc, and the
 # CTest test fuzz.<name> (label "fuzz").
 function(roche_add_fuzz_target name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(fuzz_${name} fuzz_${name}.cc)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(fuzz_${name} fuzz_${name}.cc ${ARG_SOURCES})
   target_link_libraries(fuzz_${name} PRIVATE roche_fuzz_oracle ${ARG_LIBS} roche_fuzz_engine)
   roche_use_dealii(fuzz_${name})
   set(_seeds ${_corpus}/${name})
@@ -53,4 +58,24 @@ roche_add_fuzz_target(ply)
 roche_add_fuzz_target(vertex_facet)
 roche_add_fuzz_target(prm LIBS roche_app_whole)
 roche_add_fuzz_target(pile LIBS roche_dem)
-roche_add_fuzz_target(checkpoint LIBS roche_solver roche_dem ZLIB::ZLIB MPI::MPI_CXX)
+if(ROCHE_FUZZ_WITHOUT_SOLVER)
+  roche_add_fuzz_target(checkpoint SOURCES ${PROJECT_SOURCE_DIR}/solver/stepper_checkpoint.cc
+                        LIBS roche_dem roche_mesh ZLIB::ZLIB)
+  target_compile_definitions(fuzz_checkpoint PRIVATE ROCHE_FUZZ_WITHOUT_SOLVER=1)
+else()
+  roche_add_fuzz_target(checkpoint LIBS roche_solver roche_dem ZLIB::ZLIB MPI::MPI_CXX)
+endif()
+
+# Two inputs the fuzzers found that `roche` reported as internal errors (exit 3) instead of bad
+# input (exit 2, "roche: error: ..."): a value holding '{' (deal.II then skips the pattern
+# check and the section's get_double throws) and a value that is not UTF-8 (the JSON of the
+# parameters, read to locate the error, would not parse).
+if(TARGET roche)
+  roche_add_cli_test(fuzz_brace_value
+                     EXPECT_ERROR "^roche: error: Can't convert the parameter value <186.C1> for entry <Density \\(kg m-3\\)>"
+                     ARGS analytic tests/fuzz/corpus/prm/regression-brace-value.prm)
+  roche_add_cli_test(fuzz_non_utf8_value
+                     EXPECT_ERROR "^roche: error: .*x0e2deimos\\.obj\\.gz: no such file"
+                     ARGS analytic tests/fuzz/corpus/prm/regression-non-utf8-path.prm)
+  set_tests_properties(cli.fuzz_brace_value cli.fuzz_non_utf8_value PROPERTIES LABELS "cli;fuzz")
+endif()

@@ -10,10 +10,13 @@
 #include "base/binary_archive.h"
 #include "dem/checkpoint.h"
 #include "mesh/mesh_cache.h"
-#include "solver/free_body_checkpoint.h"
 #include "solver/stepper_checkpoint.h"
+#ifndef ROCHE_FUZZ_WITHOUT_SOLVER
+#include "solver/free_body_checkpoint.h"
 
 #include <mpi.h>
+#endif
+
 #include <zlib.h>
 
 #include <cmath>
@@ -41,6 +44,7 @@ std::string repaired(std::string bytes) {
   return bytes;
 }
 
+#ifndef ROCHE_FUZZ_WITHOUT_SOLVER
 void ensure_mpi() {
   static const bool initialised = [] {
     int done = 0;
@@ -53,6 +57,7 @@ void ensure_mpi() {
   }();
   (void)initialised;
 }
+#endif
 
 std::string file_bytes(const std::filesystem::path &file) {
   std::ifstream in(file, std::ios::binary);
@@ -76,9 +81,13 @@ void check_all(const std::string &bytes) {
     if (r.has("sequence"))
       stamp.sequence = r.get<std::uint64_t>("sequence");
   });
+#ifndef ROCHE_FUZZ_WITHOUT_SOLVER
   if (has_header)
     fuzz::accepts("check_free_body_checkpoint",
                   [&] { solver::check_free_body_checkpoint(file, stamp, MPI_COMM_SELF); });
+#else
+  (void)has_header;
+#endif
 
   // DEM checkpoint.
   fuzz::accepts("dem::read_checkpoint", [&] { dem::read_checkpoint(file); });
@@ -161,11 +170,25 @@ std::vector<std::string> roche::fuzz::builtin_seeds() {
   std::ostringstream out;
   mesh::write_tet_mesh(out, m);
   seeds.push_back(out.str());
+
+  // Regressions. A cached mesh whose boundary face names a vertex it does not have (was read
+  // past the end of the vertices).
+  m.boundary_faces[0][2] = 2051;
+  std::ostringstream bad_mesh;
+  mesh::write_tet_mesh(bad_mesh, m);
+  seeds.push_back(bad_mesh.str());
+  // A section name with a newline, twice (the name went into the message as it was).
+  ArchiveWriter twice({"dem-checkpoint", 1, "00112233445566aa", ""});
+  twice.put<double>("pile/n\nf -1 -2 -3", 1);
+  twice.put<double>("pile/n\nf -1 -2 -3", 2);
+  seeds.push_back(twice.bytes());
   return seeds;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+#ifndef ROCHE_FUZZ_WITHOUT_SOLVER
   ensure_mpi();
+#endif
   const std::string bytes = roche::fuzz::as_string(data, size);
   check_all(bytes);
   const std::string fixed = repaired(bytes);

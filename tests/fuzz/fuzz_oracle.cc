@@ -26,12 +26,25 @@ std::string message_problem(const std::string &message) {
   if (message.size() > max_message_length)
     return "message of " + std::to_string(message.size()) + " bytes (at most " +
            std::to_string(max_message_length) + ")";
-  for (const char c : message) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n' || c == '\r')
+  for (std::size_t i = 0; i < message.size();) {
+    const auto u = static_cast<unsigned char>(message[i]);
+    if (u == '\n' || u == '\r')
       return "message of more than one line";
-    if ((u < 0x20 && c != '\t') || u == 0x7f)
+    if ((u < 0x20 && u != '\t') || u == 0x7f)
       return "message holds the control byte " + std::to_string(u);
+    // UTF-8 (checked here on its own, not with base/printable.h): a lead byte and its
+    // continuation bytes.
+    const std::size_t n = u < 0x80         ? 1
+                          : (u >> 5) == 6  ? 2
+                          : (u >> 4) == 14 ? 3
+                          : (u >> 3) == 30 ? 4
+                                           : 0;
+    if (n == 0 || i + n > message.size())
+      return "message is not UTF-8 (byte " + std::to_string(u) + ")";
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(message[i + k]) & 0xc0) != 0x80)
+        return "message is not UTF-8 (byte " + std::to_string(u) + ")";
+    i += n;
   }
   return "";
 }
