@@ -24,9 +24,9 @@ CaseSetup parse_case_setup(dealii::ParameterHandler &prm,
     setup.accuracy.parse_parameters(prm);
     setup.dem.parse_parameters(prm);
   } catch (const dealii::ExceptionBase &error) {
-    // deal.II does not match a value holding '{' against its pattern when it reads a file, so
-    // `set Density (kg m-3) = 186{C1` reached get_double() and ended as an internal error
-    // (exit 3). Found by fuzzing (docs/developing.md#fuzzing): it is bad input.
+    // A value deal.II could not convert is bad input, not an internal error (exit 3): values
+    // holding '{' skip deal.II's pattern check and did so before read_parameter_file checked
+    // them (found by fuzzing, docs/developing.md#fuzzing).
     throw InputError(one_line_message(error));
   }
   return setup;

@@ -54,6 +54,8 @@ std::string one_line_message(const std::exception &error) {
 }
 
 namespace {
+void check_braced_values(const dealii::ParameterHandler &prm, const std::filesystem::path &file);
+
 /// Find the first line of `file` that sets `entry`, for messages that deal.II gives without one.
 int find_line(const std::filesystem::path &file, const std::string &entry) {
   std::ifstream in(file);
@@ -120,6 +122,7 @@ void read_parameter_file(dealii::ParameterHandler &prm, const std::filesystem::p
     }
     throw InputError(message);
   }
+  check_braced_values(prm, file);
   for (const auto &assignment : overrides)
     apply_override(prm, assignment);
 }
@@ -270,6 +273,43 @@ std::string trim(const std::string &s) {
   const auto b = s.find_first_not_of(" \t");
   const auto e = s.find_last_not_of(" \t\r");
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+void check_braced_values(const Json &section, const std::string &prefix,
+                         const std::filesystem::path &file) {
+  if (!section.is_object())
+    return;
+  for (const auto &[name, node] : section.items()) {
+    if (!is_entry(node)) {
+      check_braced_values(node, prefix + name + "/", file);
+      continue;
+    }
+    const std::string value = node.value("value", std::string());
+    if (value.find('{') == std::string::npos)
+      continue;
+    const std::string description = node.at("pattern_description").get<std::string>();
+    std::unique_ptr<dealii::Patterns::PatternBase> pattern;
+    try {
+      pattern = dealii::Patterns::pattern_factory(description);
+    } catch (...) {
+      continue; // not a built-in pattern
+    }
+    if (!pattern || pattern->match(value))
+      continue;
+    const std::string full = prefix + name;
+    const int line = parameter_line(file, full);
+    throw InputError(file.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                     ": " + full + " = '" + printable(value, 100) +
+                     "' is not allowed (allowed: " + allowed_values(description) + ")");
+  }
+}
+
+/// deal.II does not match a value holding '{' against its pattern when it reads a file (it
+/// keeps such values for its own {a|b} parameter loops), so `set Density (kg m-3) = 186{C1`
+/// reached the sections' get_double() or std::stod and ended as an internal error. Those values
+/// are checked here (found by fuzzing, docs/developing.md#fuzzing).
+void check_braced_values(const dealii::ParameterHandler &prm, const std::filesystem::path &file) {
+  check_braced_values(parameter_tree(prm), "", file);
 }
 
 } // namespace

@@ -15,7 +15,9 @@ option(ROCHE_FUZZ_WITHOUT_SOLVER "Fuzz the checkpoints without linking roche_sol
 add_library(roche_fuzz_oracle STATIC fuzz_oracle.cc shape_oracle.cc)
 target_link_libraries(roche_fuzz_oracle PUBLIC roche_mesh)
 if(ROCHE_FUZZ_ENGINE STREQUAL "libfuzzer")
-  add_library(roche_fuzz_engine STATIC libfuzzer_seeds.cc)
+  # An object library: libFuzzer refers to LLVMFuzzerInitialize weakly, which would not pull
+  # it out of a static archive.
+  add_library(roche_fuzz_engine OBJECT libfuzzer_seeds.cc)
   target_link_options(roche_fuzz_engine INTERFACE -fsanitize=fuzzer)
 else()
   add_library(roche_fuzz_engine STATIC mutation_driver.cc)
@@ -68,11 +70,11 @@ endif()
 
 # Two inputs the fuzzers found that `roche` reported as internal errors (exit 3) instead of bad
 # input (exit 2, "roche: error: ..."): a value holding '{' (deal.II then skips the pattern
-# check and the section's get_double throws) and a value that is not UTF-8 (the JSON of the
+# check and the section's get_double or std::stod threw) and a value that is not UTF-8 (the JSON of the
 # parameters, read to locate the error, would not parse).
 if(TARGET roche)
   roche_add_cli_test(fuzz_brace_value
-                     EXPECT_ERROR "^roche: error: Can't convert the parameter value <186.C1> for entry <Density \\(kg m-3\\)>"
+                     EXPECT_ERROR "^roche: error: .*regression-brace-value\\.prm:2: Body/Density \\(kg m-3\\) = '186.C1' is not allowed"
                      ARGS analytic tests/fuzz/corpus/prm/regression-brace-value.prm)
   roche_add_cli_test(fuzz_non_utf8_value
                      EXPECT_ERROR "^roche: error: .*x0e2deimos\\.obj\\.gz: no such file"
