@@ -2,6 +2,7 @@
 
 #include "app/json.h"
 #include "base/errors.h"
+#include "base/printable.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/patterns.h>
@@ -33,10 +34,28 @@ std::string one_line_message(const std::exception &error) {
     text.pop_back();
   while (!text.empty() && text.front() == ' ')
     text.erase(text.begin());
-  return text;
+  // deal.II quotes the offending line or value in <...>: a long one is cut and control bytes
+  // written as \xNN, so the message stays one short printable line (found by fuzzing,
+  // docs/developing.md#fuzzing).
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t open = text.find('<', i);
+    const std::size_t close = open == std::string::npos ? open : text.find('>', open + 1);
+    if (close == std::string::npos) {
+      out += printable(std::string_view(text).substr(i), text.size());
+      break;
+    }
+    out += printable(std::string_view(text).substr(i, open + 1 - i), text.size());
+    out += printable(std::string_view(text).substr(open + 1, close - open - 1), 100);
+    out += '>';
+    i = close + 1;
+  }
+  return out;
 }
 
 namespace {
+void check_braced_values(const dealii::ParameterHandler &prm, const std::filesystem::path &file);
+
 /// Find the first line of `file` that sets `entry`, for messages that deal.II gives without one.
 int find_line(const std::filesystem::path &file, const std::string &entry) {
   std::ifstream in(file);
@@ -95,13 +114,15 @@ void read_parameter_file(dealii::ParameterHandler &prm, const std::filesystem::p
       for (int n = 1; std::getline(in, line); ++n)
         if (n == std::stoi(m[1].str())) {
           const auto b = line.find_first_not_of(" \t");
-          message += " The line: '" + (b == std::string::npos ? line : line.substr(b)) +
+          message += " The line: '" +
+                     printable(b == std::string::npos ? line : line.substr(b), 100) +
                      "' (expected: set <parameter> = <value>)";
           break;
         }
     }
     throw InputError(message);
   }
+  check_braced_values(prm, file);
   for (const auto &assignment : overrides)
     apply_override(prm, assignment);
 }
@@ -109,7 +130,7 @@ void read_parameter_file(dealii::ParameterHandler &prm, const std::filesystem::p
 void apply_override(dealii::ParameterHandler &prm, const std::string &assignment,
                     const std::string &source) {
   const std::string label =
-      (source.empty() ? std::string("--set") : source) + " '" + assignment + "'";
+      (source.empty() ? std::string("--set") : source) + " '" + printable(assignment, 200) + "'";
   const auto equals = assignment.find('=');
   if (equals == std::string::npos)
     throw InputError(label + ": expected \"Section/Parameter=value\"");
@@ -131,7 +152,8 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
   try {
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       if (!prm.subsection_path_exists({parts[i]}))
-        throw InputError(label + ": there is no section '" + path.substr(0, path.rfind('/')) + "'");
+        throw InputError(label + ": there is no section '" +
+                         printable(path.substr(0, path.rfind('/')), 100) + "'");
       prm.enter_subsection(parts[i]);
       ++entered;
     }
@@ -151,13 +173,26 @@ void apply_override(dealii::ParameterHandler &prm, const std::string &assignment
 
 namespace {
 
+/// `text` with every byte that is not part of a well-formed UTF-8 sequence replaced by '?'.
+std::string valid_utf8(std::string text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_sequence_length(text, i);
+    if (n == 0)
+      text[i] = '?';
+    i += n == 0 ? 1 : n;
+  }
+  return text;
+}
+
 /// The declared parameters as deal.II writes them in JSON (name -> value, default_value,
-/// documentation, pattern_description), in declaration order.
+/// documentation, pattern_description), in declaration order. deal.II copies the values as
+/// they are: a value with bytes that are not UTF-8 made the JSON parser throw (an "internal
+/// error" instead of the message; found by fuzzing, docs/developing.md#fuzzing).
 Json parameter_tree(const dealii::ParameterHandler &prm) {
   std::stringstream json;
   prm.print_parameters(json, dealii::ParameterHandler::JSON |
                                  dealii::ParameterHandler::KeepDeclarationOrder);
-  return Json::parse(json.str());
+  return Json::parse(valid_utf8(json.str()));
 }
 
 bool is_entry(const Json &node) {
@@ -240,6 +275,43 @@ std::string trim(const std::string &s) {
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
+void check_braced_values(const Json &section, const std::string &prefix,
+                         const std::filesystem::path &file) {
+  if (!section.is_object())
+    return;
+  for (const auto &[name, node] : section.items()) {
+    if (!is_entry(node)) {
+      check_braced_values(node, prefix + name + "/", file);
+      continue;
+    }
+    const std::string value = node.value("value", std::string());
+    if (value.find('{') == std::string::npos)
+      continue;
+    const std::string description = node.at("pattern_description").get<std::string>();
+    std::unique_ptr<dealii::Patterns::PatternBase> pattern;
+    try {
+      pattern = dealii::Patterns::pattern_factory(description);
+    } catch (...) {
+      continue; // not a built-in pattern
+    }
+    if (!pattern || pattern->match(value))
+      continue;
+    const std::string full = prefix + name;
+    const int line = parameter_line(file, full);
+    throw InputError(file.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                     ": " + full + " = '" + printable(value, 100) +
+                     "' is not allowed (allowed: " + allowed_values(description) + ")");
+  }
+}
+
+/// deal.II does not match a value holding '{' against its pattern when it reads a file (it
+/// keeps such values for its own {a|b} parameter loops), so `set Density (kg m-3) = 186{C1`
+/// reached the sections' get_double() or std::stod and ended as an internal error. Those values
+/// are checked here (found by fuzzing, docs/developing.md#fuzzing).
+void check_braced_values(const dealii::ParameterHandler &prm, const std::filesystem::path &file) {
+  check_braced_values(parameter_tree(prm), "", file);
+}
+
 } // namespace
 
 int parameter_line(const std::filesystem::path &file, const std::string &name) {
@@ -275,7 +347,10 @@ void print_parameter_listing(const dealii::ParameterHandler &prm, std::ostream &
 std::string locate_parameter_error(const dealii::ParameterHandler &prm,
                                    const std::filesystem::path &file,
                                    const std::vector<std::string> &overrides,
-                                   const std::string &message) {
+                                   const std::string &message_text) {
+  // Values the sections quote come from the file: one short printable line (found by fuzzing).
+  constexpr std::size_t max_length = 500;
+  const std::string message = printable(message_text, max_length);
   std::vector<std::string> names;
   collect_names(parameter_tree(prm), "", names);
   std::string best;
@@ -294,11 +369,11 @@ std::string locate_parameter_error(const dealii::ParameterHandler &prm,
     for (std::string part; std::getline(ss, part, '/');)
       path += (path.empty() ? "" : "/") + trim(part);
     if (path == best)
-      return "--set '" + *it + "': " + message;
+      return printable("--set '" + printable(*it, 200) + "': " + message, max_length);
   }
   if (const int line = parameter_line(file, best))
-    return file.string() + ":" + std::to_string(line) + ": " + message;
-  return file.string() + ": " + message + " (the default value)";
+    return printable(file.string() + ":" + std::to_string(line) + ": " + message, max_length);
+  return printable(file.string() + ": " + message + " (the default value)", max_length);
 }
 
 } // namespace roche::app
