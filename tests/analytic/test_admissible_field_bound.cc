@@ -2,10 +2,9 @@
 // #admissible-field-bound): the field is checked against the body force of the FE loads code
 // and the closed-form ellipsoid gravity, not against the formula it was built from.
 #include "analytic/admissible_field_bound.h"
-#include "analytic/ellipsoid_potential.h"
 #include "analytic/holsapple.h"
-#include "loads/point_mass_tide.h"
-#include "materials/drucker_prager_matching.h"
+
+#include "ellipsoid_loads.h"
 
 #include <gtest/gtest.h>
 
@@ -13,28 +12,12 @@
 #include <vector>
 
 using namespace roche::analytic;
-using roche::constants::G;
+using roche::analytic::test::body_force;
+using roche::analytic::test::outer_cone;
 using roche::constants::pi;
 
 namespace {
 constexpr double RM = roche::constants::mars_mean_radius;
-
-DruckerPragerCone outer_cone(double phi_deg) {
-  const auto unit =
-      roche::materials::match_cone(roche::materials::ConeMatching::outer, 1.0, phi_deg * pi / 180);
-  return {unit.k, unit.s};
-}
-
-/// Body force per unit mass [m s^-2] at x: closed-form ellipsoid self-gravity plus the FE
-/// loads' quadrupole tide and synchronous rotation.
-std::array<double, 3> body_force(const SatelliteSystem &s, double d,
-                                 const std::array<double, 3> &x) {
-  const auto self = homogeneous_ellipsoid_field({s.a, s.b, s.c}, s.density, x).acceleration;
-  const roche::loads::PointMassTide orbital(s.primary_GM, G * s.satellite_mass(),
-                                            roche::loads::TideModel::quadrupole);
-  const auto tide = orbital.acceleration(roche::loads::Vec3(x[0], x[1], x[2]), d);
-  return {self[0] + tide[0], self[1] + tide[1], self[2] + tide[2]};
-}
 
 /// Interior points as fractions of the semiaxes (all with sum x_i^2/a_i^2 < 1).
 const std::vector<std::array<double, 3>> interior_fractions = {

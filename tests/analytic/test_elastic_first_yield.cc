@@ -3,37 +3,21 @@
 // traction-free surface), the maximum over the body against a brute-force grid, and the
 // distance against the limit-analysis ordering d_disrupt <= d_collapse <= d_yield_elastic.
 #include "analytic/elastic_first_yield.h"
-#include "analytic/ellipsoid_potential.h"
 #include "analytic/holsapple.h"
-#include "loads/point_mass_tide.h"
-#include "materials/drucker_prager_matching.h"
+
+#include "ellipsoid_loads.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using namespace roche::analytic;
-using roche::constants::G;
-using roche::constants::pi;
+using roche::analytic::test::body_force;
+using roche::analytic::test::outer_cone;
 
 namespace {
 constexpr double RM = roche::constants::mars_mean_radius;
 constexpr double E = 1e8, nu = 0.25;
-
-DruckerPragerCone outer_cone(double phi_deg) {
-  const auto unit =
-      roche::materials::match_cone(roche::materials::ConeMatching::outer, 1.0, phi_deg * pi / 180);
-  return {unit.k, unit.s};
-}
-
-std::array<double, 3> body_force(const SatelliteSystem &s, double d,
-                                 const std::array<double, 3> &x) {
-  const auto self = homogeneous_ellipsoid_field({s.a, s.b, s.c}, s.density, x).acceleration;
-  const roche::loads::PointMassTide orbital(s.primary_GM, G * s.satellite_mass(),
-                                            roche::loads::TideModel::quadrupole);
-  const auto tide = orbital.acceleration(roche::loads::Vec3(x[0], x[1], x[2]), d);
-  return {self[0] + tide[0], self[1] + tide[1], self[2] + tide[2]};
-}
 
 int voigt(int i, int j) {
   if (i == j)
