@@ -53,11 +53,17 @@ std::vector<std::size_t> merge_duplicates(const std::vector<Vec3> &vertices, dou
   };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
   grid.reserve(vertices.size() * 2);
+  // Cell indices are clamped to +-2^62: coordinates far outside any body (1e42 km in a fuzzed
+  // file) would overflow the conversion; clamped vertices share a cell, which costs only time.
+  auto cell_index = [cell](double x) {
+    constexpr double limit = 4.611686018427387904e18;
+    return static_cast<std::int64_t>(std::clamp(std::floor(x / cell), -limit, limit));
+  };
   for (std::size_t v = 0; v < vertices.size(); ++v) {
     const Vec3 &p = vertices[v];
-    const std::int64_t ci = static_cast<std::int64_t>(std::floor(p[0] / cell));
-    const std::int64_t cj = static_cast<std::int64_t>(std::floor(p[1] / cell));
-    const std::int64_t ck = static_cast<std::int64_t>(std::floor(p[2] / cell));
+    const std::int64_t ci = cell_index(p[0]);
+    const std::int64_t cj = cell_index(p[1]);
+    const std::int64_t ck = cell_index(p[2]);
     std::size_t found = v;
     for (int di = -1; di <= 1 && found == v; ++di)
       for (int dj = -1; dj <= 1 && found == v; ++dj)
