@@ -7,6 +7,12 @@
 set(ROCHE_FUZZ_ENGINE "mutation" CACHE STRING "Fuzzing engine of the fuzz targets: mutation or libfuzzer")
 set_property(CACHE ROCHE_FUZZ_ENGINE PROPERTY STRINGS mutation libfuzzer)
 set(ROCHE_FUZZ_SECONDS 15 CACHE STRING "Time budget of each fuzz test [s]")
+# libFuzzer stops after this many inputs (or at the time budget, whichever comes first): with
+# -seed=1 the inputs are then the same on every machine, so a faster CI machine does not explore
+# further than the runs that were checked here (a slower one runs a prefix of them).
+set(ROCHE_FUZZ_RUNS 20000 CACHE STRING "Inputs per libFuzzer run")
+# The mutation driver's cap, for the same reason (the shape readers reach it in ~10 s here).
+set(ROCHE_FUZZ_MUTATION_RUNS 200000 CACHE STRING "Inputs per mutation-driver run")
 # The sanitized build of scripts/test-sanitized compiles no FE solver (its cost): the checkpoint
 # target then takes the stepper file's reader as a source and leaves the FE load-path files'
 # check to the normal build.
@@ -42,11 +48,12 @@ function(roche_add_fuzz_target name)
     # the committed corpus is only read.
     set(_generated ${_work}/${name}/corpus)
     add_test(NAME fuzz.${name}
-             COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" \"$2\" && exec \"$0\" -seed=1 -max_total_time=${ROCHE_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=3000 -max_len=65536 -print_final_stats=1 -artifact_prefix=\"$2/\" \"$1\" \"$3\""
+             COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" \"$2\" && exec \"$0\" -seed=1 -runs=${ROCHE_FUZZ_RUNS} -max_total_time=${ROCHE_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=3000 -max_len=65536 -print_final_stats=1 -artifact_prefix=\"$2/\" \"$1\" \"$3\""
                      $<TARGET_FILE:fuzz_${name}> ${_generated} ${_artifacts} ${_seeds})
   else()
     add_test(NAME fuzz.${name}
-             COMMAND fuzz_${name} --seconds ${ROCHE_FUZZ_SECONDS} --seed 1 --timeout 10
+             COMMAND fuzz_${name} --seconds ${ROCHE_FUZZ_SECONDS} --runs ${ROCHE_FUZZ_MUTATION_RUNS}
+                     --seed 1 --timeout 10
                      --artifacts ${_artifacts} ${_seeds})
   endif()
   # The seed pass alone is the regression test of every input that once failed.
