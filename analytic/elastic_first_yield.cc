@@ -1,5 +1,6 @@
 #include "analytic/elastic_first_yield.h"
 
+#include "analytic/root_search.h"
 #include "analytic/shape_integrals.h"
 #include "base/errors.h"
 
@@ -171,18 +172,14 @@ ElasticFirstYield elastic_first_yield(const SatelliteSystem &s, const DruckerPra
   search.fails_whole_range_meaning = "the elastic field is at yield already there";
   search.search_min = d_min;
   search.search_max = d_max;
-  auto excess = [&](double d, std::array<double, 3> &where) {
-    const Field field = field_at(s, A, cone, cohesion, E, nu, d);
-    std::array<double, 3> u{};
-    const double f = maximise([&](const auto &v) { return field.excess(v); }, u);
-    where = field.at(u);
-    return f;
-  };
   {
     const Field start = field_at(s, A, cone, cohesion, E, nu, d_max);
     std::array<double, 3> u{};
     result.utilisation_at_start = maximise([&](const auto &v) { return start.utilisation(v); }, u);
   }
+  auto excess = [&](double d, std::array<double, 3> &where) {
+    return largest_elastic_cone_excess(s, cone, cohesion, E, nu, d, where);
+  };
   if (excess(d_max, result.point) >= 0) {
     search.outcome = DisruptionDistance::Outcome::fails_whole_range;
     return result;
@@ -193,13 +190,10 @@ ElasticFirstYield elastic_first_yield(const SatelliteSystem &s, const DruckerPra
     return result;
   }
   // Bisection in t = d^-3, in which the largest excess is convex: one sign change.
-  double t_out = std::pow(d_max, -3), t_in = std::pow(d_min, -3);
-  while (std::pow(t_out, -1.0 / 3) - std::pow(t_in, -1.0 / 3) > 1e-10 * std::pow(t_in, -1.0 / 3)) {
-    const double t = 0.5 * (t_out + t_in);
-    (excess(std::pow(t, -1.0 / 3), where) >= 0 ? t_in : t_out) = t;
-  }
+  const double t = bisect([&](double t) { return excess(std::pow(t, -1.0 / 3), where); },
+                          std::pow(d_max, -3), std::pow(d_min, -3), 1e-10);
   search.outcome = DisruptionDistance::Outcome::fails_at_distance;
-  search.distance = std::pow(t_in, -1.0 / 3);
+  search.distance = std::pow(t, -1.0 / 3);
   excess(*search.distance, result.point);
   return result;
 }

@@ -169,6 +169,12 @@ double compliance_criterion_bias(double factor) {
   return bias_of(factor);
 }
 
+bool accuracy_target_covers_onset(const solver::OrbitParameters &orbit, double fp_after_ramp) {
+  return !orbit.cohesionless && fp_after_ramp == 0 &&
+         solver::resolved_onset_measure(orbit.onset_measure, orbit.cohesionless, fp_after_ramp) ==
+             solver::OnsetMeasure::plastic_volume_growth;
+}
+
 double predicted_dofs(unsigned degree, double body_volume, double element_size) {
   for (const auto &m : degree_models)
     if (m.degree == degree)

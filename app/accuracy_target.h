@@ -91,6 +91,12 @@ ModelRange model_range(unsigned degree);
 /// Measured relative bias of the collapse criterion with this compliance divergence factor (an
 /// upper bound from the table of docs/performance.md §2; 0 from 1e6 on, infinite below it).
 double compliance_criterion_bias(double factor);
+/// Whether the resolution the model chose for the collapse also covers the run's onset: the model
+/// is fitted to the collapse, and the 1 % plastic-volume onset of a cohesive body elastic after
+/// the ramp converges faster than the collapse on every mesh measured (docs/performance.md
+/// section 3c); no onset of a body with a plastic skin converges with an order (section 3b).
+bool accuracy_target_covers_onset(const solver::OrbitParameters &orbit, double fp_after_ramp);
+
 /// Predicted number of DOFs for degree `degree`, body volume [m^3] and element size [m].
 double predicted_dofs(unsigned degree, double body_volume, double element_size);
 

@@ -175,13 +175,7 @@ Json run_summary(const RunRecord &r) {
   summary["mesh"] = mesh_json(r);
   summary["accuracy_target"] = accuracy_target_json(*r.resolution);
   if (r.resolution->has_value()) {
-    // The model is fitted to the collapse. The 1 % plastic-volume onset of a body elastic after
-    // the ramp converges faster than the collapse on every mesh measured (docs/performance.md
-    // section 3c), so the choice covers it; no cohesionless onset converges (section 3b).
-    const bool covered = solver::resolved_onset_measure(orbit.onset_measure, orbit.cohesionless,
-                                                        state.fp_after_ramp) ==
-                             solver::OnsetMeasure::plastic_volume_growth &&
-                         state.fp_after_ramp == 0;
+    const bool covered = accuracy_target_covers_onset(orbit, state.fp_after_ramp);
     summary["accuracy_target"]["onset_covered"] = covered;
     summary["accuracy_target"]["onset_note"] =
         covered ? "the plastic-volume onset of a body elastic after the ramp converges faster "

@@ -191,9 +191,10 @@ def run(ctx, shared=None):
                 row.append(f"{d:.5f}{where}")
             rows.append(row)
         lines += [common.table(header, rows), ""]
-        exact = exact_first_yield(ctx, cohesion).get("d_yield_elastic_RM")
+        closed_form = exact_first_yield(ctx, cohesion)
+        exact = closed_form.get("d_yield_elastic_RM")
         if exact:
-            point = exact_first_yield(ctx, cohesion).get("yield_elastic_point_km")
+            point = closed_form.get("yield_elastic_point_km")
             lines.append(f"* exact elastic first yield of the DEEVE (quadrupole tide, "
                          f"`roche analytic`): d_yield_elastic = {exact:.5f} R_M at "
                          f"({', '.join(f'{c:.2f}' for c in point)}) km.")

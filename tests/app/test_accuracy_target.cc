@@ -160,3 +160,20 @@ TEST(AccuracyTarget, UnreachableToleranceIsOneLineNamingTheParameter) {
 
 } // namespace
 } // namespace roche::app
+
+TEST(AccuracyTarget, CoversOnlyTheOnsetThatConverges) {
+  // The 1 % plastic-volume onset of a cohesive body elastic after the ramp (section 3c of
+  // docs/performance.md); not a cohesionless cone, a plastic skin, or a first-yield headline.
+  roche::solver::OrbitParameters orbit;
+  orbit.onset_measure = roche::solver::OnsetMeasure::automatic;
+  EXPECT_TRUE(roche::app::accuracy_target_covers_onset(orbit, 0.0));
+  EXPECT_FALSE(roche::app::accuracy_target_covers_onset(orbit, 0.035));
+  orbit.cohesionless = true;
+  EXPECT_FALSE(roche::app::accuracy_target_covers_onset(orbit, 0.0));
+  orbit.onset_measure = roche::solver::OnsetMeasure::plastic_volume_growth;
+  EXPECT_FALSE(roche::app::accuracy_target_covers_onset(orbit, 0.0)); // the 4 km cohesionless DEEVE
+  orbit.cohesionless = false;
+  EXPECT_TRUE(roche::app::accuracy_target_covers_onset(orbit, 0.0));
+  orbit.onset_measure = roche::solver::OnsetMeasure::yield_below_skin;
+  EXPECT_FALSE(roche::app::accuracy_target_covers_onset(orbit, 0.0));
+}
